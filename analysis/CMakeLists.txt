@@ -1,0 +1,1 @@
+# rubble_analysis — damage states, Weibull, LOESS, exceedance (issue "Analysis"); no sources yet.

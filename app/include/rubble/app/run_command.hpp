@@ -1,0 +1,25 @@
+// `rubble run`: a loaded scene to a run directory (summary.json, timeseries.h5, fields.h5/.xdmf,
+// scene.toml, optionally particles_final.csv).
+#pragma once
+
+#include "rubble/app/scene_loader.hpp"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace rubble::app {
+
+struct RunOptions {
+    std::filesystem::path out_dir;
+    int threads = 0;        ///< 0 = all hardware threads
+    bool progress = false;  ///< progress bar on stdout
+    bool explain = false;   ///< print pipeline and time step, do not run
+};
+
+/// Runs the scene; returns summary.json's content. Throws SceneRefused / SceneError for bad input.
+nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options);
+
+/// 64-bit FNV-1a over positions, velocities and angular velocities in stable-id order.
+std::uint64_t stateDigest(const Particles& p);
+
+}  // namespace rubble::app

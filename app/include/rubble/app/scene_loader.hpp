@@ -1,0 +1,36 @@
+// Scene files: TOML -> validated Scene (walls, particles, contact table, settings) with --set
+// overrides of any key by its dotted path; the resolved table is kept to be written back.
+#pragma once
+
+#include "rubble/engine/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rubble::app {
+
+struct OutputSettings {
+    bool fields = true;             ///< fields.h5 + fields.xdmf snapshots
+    double fields_interval = 0.0;   ///< 0 = ten output intervals
+    bool final_particles = false;   ///< particles_final.csv (id,x,y,z,r,vx,vy,vz,wx,wy,wz)
+};
+
+struct LoadedScene {
+    Scene scene;
+    OutputSettings output;
+    toml::table resolved;           ///< the scene with overrides applied
+    double generated_solid_fraction = 0.0;  ///< of the particle region, when generated
+    double generated_bulk_density = 0.0;
+    std::string file;
+};
+
+/// Applies "a.b.c=value" (value parsed as TOML, else taken as a string; numeric segments index arrays).
+void applyOverride(toml::table& root, const std::string& assignment, const std::string& file);
+
+/// Loads, overrides, validates and builds. Throws SceneError (one line: file, key, value, why).
+LoadedScene loadScene(const std::filesystem::path& path, const std::vector<std::string>& overrides);
+
+}  // namespace rubble::app

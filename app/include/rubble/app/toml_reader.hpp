@@ -1,0 +1,62 @@
+// Typed, validated reads from one TOML table that remember which keys were used, so that unknown
+// keys (typos) are refused with the file and the full dotted key.
+#pragma once
+
+#include "rubble/app/scene_error.hpp"
+
+#include <Eigen/Core>
+#include <toml++/toml.h>
+
+#include <limits>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace rubble::app {
+
+/// Closed or open bounds for a number; a violated bound is reported as "must be > 0" etc.
+struct Range {
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    bool lo_open = false, hi_open = false;
+    static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+    static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+    static Range closed(double a, double b) { return {a, b, false, false}; }
+    static Range open(double a, double b) { return {a, b, true, true}; }
+};
+
+class TableReader {
+public:
+    TableReader(const toml::table* table, std::string prefix, std::string file);
+
+    bool has(const std::string& key) const;
+    double number(const std::string& key, double fallback, Range range = {});
+    std::optional<double> optionalNumber(const std::string& key, Range range = {});
+    long long integer(const std::string& key, long long fallback, long long lo, long long hi);
+    bool boolean(const std::string& key, bool fallback);
+    std::string string(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed = {});
+    Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& fallback);
+    std::vector<Eigen::Vector3d> vectorList(const std::string& key);
+    std::vector<double> numberList(const std::string& key, Range range = {});
+    std::vector<std::array<long long, 3>> indexTriples(const std::string& key);
+    TableReader table(const std::string& key);  ///< sub-table (empty reader if absent)
+    std::vector<TableReader> tableArray(const std::string& key);
+
+    /// Throws for the first key that was never read.
+    void finish() const;
+    [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const;
+    std::string fullKey(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+    const std::string& file() const { return file_; }
+
+private:
+    const toml::node* node(const std::string& key);
+    const toml::table* table_;
+    std::string prefix_, file_;
+    std::set<std::string> used_;
+};
+
+/// TOML rendering of a node's value for messages.
+std::string describeValue(const toml::node& node);
+
+}  // namespace rubble::app

@@ -1,0 +1,234 @@
+// `rubble run`: output sink (timeseries, fields, progress bar), summary.json, final CSV.
+#include "rubble/app/run_command.hpp"
+
+#include "rubble/app/progress_bar.hpp"
+#include "rubble/engine/io/atomic_file.hpp"
+#include "rubble/engine/io/fields_writer.hpp"
+#include "rubble/engine/io/timeseries_writer.hpp"
+#include "rubble/engine/simulation.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <cmath>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+#include <sstream>
+
+namespace rubble::app {
+
+namespace {
+
+std::vector<std::string> seriesNames(const Scene& scene) {
+    std::vector<std::string> names = {"time",
+                                      "step",
+                                      "energy/kinetic_translation",
+                                      "energy/kinetic_rotation",
+                                      "energy/potential_gravity",
+                                      "energy/elastic",
+                                      "energy/dissipated_normal",
+                                      "energy/dissipated_tangential",
+                                      "energy/dissipated_friction",
+                                      "energy/dissipated_rolling",
+                                      "energy/wall_work",
+                                      "energy/balance_error"};
+    for (const Wall& w : scene.walls.walls)
+        for (const char* c : {"force_x", "force_y", "force_z", "force_normal", "force_tangential"})
+            names.push_back("walls/" + w.name + "/" + c);
+    return names;
+}
+
+class RunOutput final : public OutputSink {
+public:
+    RunOutput(const Scene& scene, const std::filesystem::path& dir, const OutputSettings& settings, bool progress)
+        : timeseries_(dir / "timeseries.h5", seriesNames(scene)), progress_(progress ? std::make_unique<ProgressBar>() : nullptr) {
+        if (settings.fields) fields_ = std::make_unique<io::FieldsWriter>(dir / "fields.h5", dir / "fields.xdmf");
+        fields_interval_ = settings.fields_interval > 0.0 ? settings.fields_interval : 10.0 * scene.settings.output_interval;
+    }
+
+    void frame(const Scene& scene, const OutputFrame& f) override {
+        const EnergySnapshot& e = f.energy;
+        std::vector<double> row = {f.time,
+                                   static_cast<double>(f.step),
+                                   e.kinetic_translation,
+                                   e.kinetic_rotation,
+                                   e.potential_gravity,
+                                   e.elastic,
+                                   e.dissipated_normal,
+                                   e.dissipated_tangential,
+                                   e.dissipated_friction,
+                                   e.dissipated_rolling,
+                                   e.wall_work,
+                                   f.balance_error};
+        for (const WallForce& w : f.walls) row.insert(row.end(), {w.resultant.x(), w.resultant.y(), w.resultant.z(), w.normal, w.tangential});
+        timeseries_.append(row);
+        last_walls_ = f.walls;
+        if (fields_ && (f.time >= next_fields_ - 1e-12 || f.final)) {
+            writeSnapshot(scene);
+            next_fields_ += fields_interval_ * std::max(1.0, std::floor((f.time - next_fields_) / fields_interval_) + 1.0);
+        }
+    }
+
+    void progress(const Scene& scene, double fraction, double rate) override {
+        if (progress_) progress_->update(fraction, scene.time, scene.settings.end_time, rate);
+    }
+
+    void finish(const Scene& scene) {
+        if (progress_) progress_->finish();
+        if (fields_) {
+            if (last_snapshot_step_ != scene.step) writeSnapshot(scene);
+            fields_->close();
+        }
+        timeseries_.close();
+    }
+
+    const std::vector<WallForce>& lastWalls() const { return last_walls_; }
+
+private:
+    void writeSnapshot(const Scene& scene) {
+        const Particles& p = scene.particles;
+        fields_->writeParticles(scene.time, p.x, p.v, p.w, p.r, p.id);
+        last_snapshot_step_ = scene.step;
+    }
+
+    io::TimeseriesWriter timeseries_;
+    std::unique_ptr<io::FieldsWriter> fields_;
+    std::unique_ptr<ProgressBar> progress_;
+    double fields_interval_ = 0.0, next_fields_ = 0.0;
+    std::uint64_t last_snapshot_step_ = ~0ull;
+    std::vector<WallForce> last_walls_;
+};
+
+std::string finalParticlesCsv(const Particles& p) {
+    std::vector<Index> by_id(p.size());
+    for (std::size_t s = 0; s < p.size(); ++s) by_id[p.id[s]] = static_cast<Index>(s);
+    std::ostringstream out;
+    out << std::setprecision(17) << "id,x,y,z,r,vx,vy,vz,wx,wy,wz\n";
+    for (Index s : by_id) {
+        const Vec3 w = p.rotating() ? p.w[s] : Vec3::Zero();
+        out << p.id[s] << ',' << p.x[s].x() << ',' << p.x[s].y() << ',' << p.x[s].z() << ',' << p.r[s] << ',' << p.v[s].x()
+            << ',' << p.v[s].y() << ',' << p.v[s].z() << ',' << w.x() << ',' << w.y() << ',' << w.z() << '\n';
+    }
+    return out.str();
+}
+
+std::size_t contactsInTouch(const Scene& scene) {
+    return static_cast<std::size_t>(std::count_if(scene.pairs.force.begin(), scene.pairs.force.end(),
+                                                  [](const Vec3& f) { return f != Vec3::Zero(); }));
+}
+
+std::string hex(std::uint64_t v) {
+    std::ostringstream s;
+    s << std::hex << std::setw(16) << std::setfill('0') << v;
+    return s.str();
+}
+
+nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+std::uint64_t stateDigest(const Particles& p) {
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&](const void* data, std::size_t bytes) {
+        const auto* b = static_cast<const unsigned char*>(data);
+        for (std::size_t k = 0; k < bytes; ++k) {
+            h ^= b[k];
+            h *= 1099511628211ull;
+        }
+    };
+    std::vector<Index> by_id(p.size());
+    for (std::size_t s = 0; s < p.size(); ++s) by_id[p.id[s]] = static_cast<Index>(s);
+    for (Index s : by_id) {
+        mix(p.x[s].data(), 3 * sizeof(double));
+        mix(p.v[s].data(), 3 * sizeof(double));
+        if (p.rotating()) mix(p.w[s].data(), 3 * sizeof(double));
+    }
+    return h;
+}
+
+nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
+    const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    Scene& scene = loaded.scene;
+    Simulation sim(scene);
+    if (options.explain) {
+        std::cout << "scene " << scene.name << ": " << scene.particles.size() << " particles, " << scene.walls.size()
+                  << " walls\npipeline:\n";
+        for (const auto& e : sim.describePipeline()) std::cout << "  " << e << "\n";
+        std::cout << "critical step " << sim.critical().dt << " s (" << sim.critical().limiting << ")\ndt " << scene.dt
+                  << " s, " << std::ceil(scene.settings.end_time / scene.dt - 1e-9) << " steps\n";
+        return {};
+    }
+    std::filesystem::create_directories(options.out_dir);
+    io::writeFileAtomically(options.out_dir / "scene.toml", [&] {
+        std::ostringstream s;
+        s << loaded.resolved << "\n";
+        return s.str();
+    }());
+    RunOutput output(scene, options.out_dir, loaded.output, options.progress);
+    const RunOutcome outcome = sim.run(output);
+    output.finish(scene);
+    if (loaded.output.final_particles) io::writeFileAtomically(options.out_dir / "particles_final.csv", finalParticlesCsv(scene.particles));
+
+    const EnergySnapshot& e = scene.energy.current;
+    nlohmann::json j;
+    j["scene"] = scene.name;
+    j["steps"] = outcome.steps;
+    j["end_time"] = scene.time;
+    j["dt"] = scene.dt;
+    j["critical_dt"] = sim.critical().dt;
+    j["critical_dt_limited_by"] = sim.critical().limiting;
+    j["wall_seconds"] = outcome.wall_seconds;
+    j["threads"] = threads;
+    j["particles"] = scene.particles.size();
+    j["elements"] = 0;
+    j["beams"] = 0;
+    const double steps = static_cast<double>(outcome.steps);
+    j["particle_steps_per_second"] = outcome.wall_seconds > 0 ? steps * static_cast<double>(scene.particles.size()) / outcome.wall_seconds : 0.0;
+    j["element_steps_per_second"] = 0.0;
+    j["energy"] = {{"kinetic", e.kinetic()},
+                   {"kinetic_translation", e.kinetic_translation},
+                   {"kinetic_rotation", e.kinetic_rotation},
+                   {"potential_gravity", e.potential_gravity},
+                   {"elastic", e.elastic},
+                   {"dissipated_normal", e.dissipated_normal},
+                   {"dissipated_tangential", e.dissipated_tangential},
+                   {"dissipated_friction", e.dissipated_friction},
+                   {"dissipated_rolling", e.dissipated_rolling},
+                   {"wall_work", e.wall_work},
+                   {"total", e.total()},
+                   {"initial_total", scene.energy.initial.total()},
+                   {"balance_error", scene.energy.balanceError()},
+                   {"max_balance_error", scene.energy.max_balance_error}};
+    j["stable"] = outcome.stable;
+    if (!outcome.stable) j["instability"] = outcome.reason;
+    j["max_overlap_ratio"] = outcome.max_overlap_ratio;
+    j["state_digest"] = hex(stateDigest(scene.particles));
+    j["rebuilds"] = scene.rebuilds;
+    j["contacts"] = contactsInTouch(scene);
+    j["contact_candidates"] = scene.pairs.size();
+    j["pipeline"] = sim.describePipeline();
+    for (const auto& [name, secs] : outcome.engine_seconds) j["engine_seconds"][name] = secs;
+    if (loaded.generated_solid_fraction > 0.0) {
+        j["generated"] = {{"solid_fraction", loaded.generated_solid_fraction}, {"bulk_density", loaded.generated_bulk_density}};
+    }
+    nlohmann::json walls = nlohmann::json::array();
+    const auto& wf = output.lastWalls();
+    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+        const Wall& wall = scene.walls.walls[w];
+        nlohmann::json jw = {{"name", wall.name}};
+        if (wall.is_box) {
+            jw["min"] = vec(wall.box_min);
+            jw["max"] = vec(wall.box_max);
+        }
+        if (w < wf.size()) jw["force"] = {{"resultant", vec(wf[w].resultant)}, {"normal", wf[w].normal}, {"tangential", wf[w].tangential}};
+        walls.push_back(jw);
+    }
+    j["walls"] = walls;
+    io::writeFileAtomically(options.out_dir / "summary.json", j.dump(2) + "\n");
+    return j;
+}
+
+}  // namespace rubble::app

@@ -1,0 +1,210 @@
+// TableReader: validated typed access to TOML values with unknown-key detection.
+#include "rubble/app/toml_reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace rubble::app {
+
+namespace {
+std::string fmt(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+std::string rangeText(const Range& r) {
+    std::string lo = r.lo_open ? "> " + fmt(r.lo) : ">= " + fmt(r.lo);
+    std::string hi = r.hi_open ? "< " + fmt(r.hi) : "<= " + fmt(r.hi);
+    if (std::isinf(r.lo)) return "must be " + hi;
+    if (std::isinf(r.hi)) return "must be " + lo;
+    return "must be " + lo + " and " + hi;
+}
+
+bool inRange(double v, const Range& r) {
+    if (!std::isfinite(v)) return false;
+    if (r.lo_open ? !(v > r.lo) : !(v >= r.lo)) return false;
+    if (r.hi_open ? !(v < r.hi) : !(v <= r.hi)) return false;
+    return true;
+}
+}  // namespace
+
+std::string describeValue(const toml::node& node) {
+    std::ostringstream s;
+    if (auto str = node.as_string()) s << '"' << str->get() << '"';
+    else if (node.is_table()) s << "{...}";
+    else if (auto arr = node.as_array()) s << toml::toml_formatter(*arr, toml::format_flags::none);
+    else node.visit([&](auto&& v) {
+        if constexpr (toml::is_value<decltype(v)>) s << v;
+    });
+    return s.str();
+}
+
+TableReader::TableReader(const toml::table* table, std::string prefix, std::string file)
+    : table_(table), prefix_(std::move(prefix)), file_(std::move(file)) {}
+
+bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
+
+const toml::node* TableReader::node(const std::string& key) {
+    used_.insert(key);
+    return table_ ? table_->get(key) : nullptr;
+}
+
+void TableReader::fail(const std::string& key, const std::string& value, const std::string& why) const {
+    throw sceneError(file_, fullKey(key), value, why);
+}
+
+std::optional<double> TableReader::optionalNumber(const std::string& key, Range range) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    double v = 0.0;
+    if (auto f = n->as_floating_point()) v = f->get();
+    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+    else fail(key, describeValue(*n), "must be a number");
+    if (!inRange(v, range)) fail(key, describeValue(*n), rangeText(range));
+    return v;
+}
+
+double TableReader::number(const std::string& key, double fallback, Range range) {
+    return optionalNumber(key, range).value_or(fallback);
+}
+
+long long TableReader::integer(const std::string& key, long long fallback, long long lo, long long hi) {
+    const toml::node* n = node(key);
+    if (!n) return fallback;
+    long long v = 0;
+    if (auto i = n->as_integer()) v = i->get();
+    else if (auto f = n->as_floating_point(); f && std::floor(f->get()) == f->get() && std::abs(f->get()) < 9e15)
+        v = static_cast<long long>(f->get());
+    else fail(key, describeValue(*n), "must be an integer");
+    if (v < lo || v > hi) fail(key, describeValue(*n), "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+    return v;
+}
+
+bool TableReader::boolean(const std::string& key, bool fallback) {
+    const toml::node* n = node(key);
+    if (!n) return fallback;
+    if (auto b = n->as_boolean()) return b->get();
+    fail(key, describeValue(*n), "must be true or false");
+}
+
+std::string TableReader::string(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) {
+    const toml::node* n = node(key);
+    if (!n) return fallback;
+    auto s = n->as_string();
+    if (!s) fail(key, describeValue(*n), "must be a string");
+    if (!allowed.empty()) {
+        for (const auto& a : allowed)
+            if (a == s->get()) return a;
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(key, describeValue(*n), "must be one of " + list);
+    }
+    return s->get();
+}
+
+namespace {
+bool toVector3(const toml::node& n, Eigen::Vector3d& out) {
+    auto arr = n.as_array();
+    if (!arr || arr->size() != 3) return false;
+    for (std::size_t k = 0; k < 3; ++k) {
+        const toml::node& e = *arr->get(k);
+        if (auto f = e.as_floating_point()) out[k] = f->get();
+        else if (auto i = e.as_integer()) out[k] = static_cast<double>(i->get());
+        else return false;
+        if (!std::isfinite(out[k])) return false;
+    }
+    return true;
+}
+}  // namespace
+
+Eigen::Vector3d TableReader::vector3(const std::string& key, const Eigen::Vector3d& fallback) {
+    const toml::node* n = node(key);
+    if (!n) return fallback;
+    Eigen::Vector3d v;
+    if (!toVector3(*n, v)) fail(key, describeValue(*n), "must be an array of three finite numbers");
+    return v;
+}
+
+std::vector<Eigen::Vector3d> TableReader::vectorList(const std::string& key) {
+    const toml::node* n = node(key);
+    std::vector<Eigen::Vector3d> out;
+    if (!n) return out;
+    auto arr = n->as_array();
+    if (!arr) fail(key, describeValue(*n), "must be an array of [x, y, z] arrays");
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+        Eigen::Vector3d v;
+        if (!toVector3(*arr->get(k), v))
+            fail(key + "[" + std::to_string(k) + "]", describeValue(*arr->get(k)), "must be an array of three finite numbers");
+        out.push_back(v);
+    }
+    return out;
+}
+
+std::vector<double> TableReader::numberList(const std::string& key, Range range) {
+    const toml::node* n = node(key);
+    std::vector<double> out;
+    if (!n) return out;
+    auto arr = n->as_array();
+    if (!arr) fail(key, describeValue(*n), "must be an array of numbers");
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+        const toml::node& e = *arr->get(k);
+        double v = 0.0;
+        if (auto f = e.as_floating_point()) v = f->get();
+        else if (auto i = e.as_integer()) v = static_cast<double>(i->get());
+        else fail(key + "[" + std::to_string(k) + "]", describeValue(e), "must be a number");
+        if (!inRange(v, range)) fail(key + "[" + std::to_string(k) + "]", describeValue(e), rangeText(range));
+        out.push_back(v);
+    }
+    return out;
+}
+
+std::vector<std::array<long long, 3>> TableReader::indexTriples(const std::string& key) {
+    const toml::node* n = node(key);
+    std::vector<std::array<long long, 3>> out;
+    if (!n) return out;
+    auto arr = n->as_array();
+    if (!arr) fail(key, describeValue(*n), "must be an array of [i, j, k] index triples");
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+        auto t = arr->get(k)->as_array();
+        std::array<long long, 3> tri{};
+        bool ok = t && t->size() == 3;
+        for (std::size_t c = 0; ok && c < 3; ++c) {
+            auto i = t->get(c)->as_integer();
+            ok = i != nullptr;
+            if (ok) tri[c] = i->get();
+        }
+        if (!ok) fail(key + "[" + std::to_string(k) + "]", describeValue(*arr->get(k)), "must be three integer indices");
+        out.push_back(tri);
+    }
+    return out;
+}
+
+TableReader TableReader::table(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return TableReader(nullptr, fullKey(key), file_);
+    auto t = n->as_table();
+    if (!t) fail(key, describeValue(*n), "must be a table");
+    return TableReader(t, fullKey(key), file_);
+}
+
+std::vector<TableReader> TableReader::tableArray(const std::string& key) {
+    const toml::node* n = node(key);
+    std::vector<TableReader> out;
+    if (!n) return out;
+    auto arr = n->as_array();
+    if (!arr || !arr->is_array_of_tables()) fail(key, describeValue(*n), "must be an array of tables ([[" + fullKey(key) + "]])");
+    for (std::size_t k = 0; k < arr->size(); ++k)
+        out.emplace_back(arr->get(k)->as_table(), fullKey(key) + "." + std::to_string(k), file_);
+    return out;
+}
+
+void TableReader::finish() const {
+    if (!table_) return;
+    for (const auto& [k, v] : *table_) {
+        const std::string key(k.str());
+        if (!used_.count(key)) fail(key, describeValue(v), "unknown key");
+    }
+}
+
+}  // namespace rubble::app

@@ -1,0 +1,40 @@
+// Persistent contact candidates from the broad phase, in CSR form by owner slot, with the
+// tangential-spring history (Eq. 15) and per-contact results that particles gather in a fixed
+// order. History is carried across rebuilds by stable ids.
+#pragma once
+
+#include "rubble/engine/types.hpp"
+
+#include <vector>
+
+namespace rubble {
+
+/// Particle–particle half list: pair k joins owner i (row i) and other[k]; each pair once.
+struct PairContacts {
+    std::vector<Index> row;      ///< size N+1: pairs of owner i are [row[i], row[i+1])
+    std::vector<Index> other;    ///< other particle's slot
+    std::vector<Vec3> shear;     ///< tangential spring, owner's view (friction only)
+    std::vector<double> damping_force_prev;  ///< normal dashpot force of the last step (energy)
+    std::vector<Vec3> tangential_damping_prev;  ///< tangential dashpot force of the last step (friction only)
+    std::vector<Vec3> force;     ///< contact force on the owner this step
+    std::vector<Vec3> torque_arm;  ///< n x F_t: torque on i is -r_i * this, on j is -r_j * this
+    std::vector<Vec3> rolling;   ///< rolling-resistance moment on the owner (rolling only)
+    std::vector<Index> incoming_row;   ///< size N+1: pairs where particle j is `other`
+    std::vector<Index> incoming_pair;  ///< pair indices, ascending
+
+    std::size_t size() const { return other.size(); }
+};
+
+/// Particle–wall candidates, CSR by particle slot.
+struct WallContacts {
+    std::vector<Index> row;        ///< size N+1
+    std::vector<Index> primitive;  ///< wall primitive index
+    std::vector<Vec3> shear;       ///< tangential spring (friction only)
+    std::vector<double> damping_force_prev;
+    std::vector<Vec3> tangential_damping_prev;  ///< friction only
+    std::vector<Vec3> force;       ///< force on the particle this step
+
+    std::size_t size() const { return primitive.size(); }
+};
+
+}  // namespace rubble

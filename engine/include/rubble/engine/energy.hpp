@@ -1,0 +1,42 @@
+// Energy ledger: kinetic (translation + rotation), gravity potential, contact elastic energy,
+// dissipation by normal/tangential dashpots, friction and rolling resistance, work of moving walls;
+// the balance error is the relative mismatch of their sum against its initial value.
+#pragma once
+
+namespace rubble {
+
+struct EnergySnapshot {
+    double kinetic_translation = 0.0;
+    double kinetic_rotation = 0.0;
+    double potential_gravity = 0.0;
+    double elastic = 0.0;
+    double dissipated_normal = 0.0;
+    double dissipated_tangential = 0.0;
+    double dissipated_friction = 0.0;
+    double dissipated_rolling = 0.0;
+    double wall_work = 0.0;  ///< work done on the particles by moving walls
+
+    double kinetic() const { return kinetic_translation + kinetic_rotation; }
+    double dissipated() const {
+        return dissipated_normal + dissipated_tangential + dissipated_friction + dissipated_rolling;
+    }
+    /// Conserved total: mechanical energy + everything dissipated - work put in by walls.
+    double total() const { return kinetic() + potential_gravity + elastic + dissipated() - wall_work; }
+    /// Energy in play: what moved through the system (scale for the relative balance error).
+    double inPlay() const { return kinetic() + elastic + dissipated(); }
+};
+
+struct EnergyLedger {
+    EnergySnapshot initial;
+    EnergySnapshot current;
+    bool has_initial = false;
+    double wall_work = 0.0;      ///< running sum, every step
+    double scale = 0.0;          ///< largest energy in play seen so far
+    double max_balance_error = 0.0;
+
+    /// Records a snapshot; returns the relative balance error |E - E0| / scale.
+    double record(const EnergySnapshot& s);
+    double balanceError() const;
+};
+
+}  // namespace rubble

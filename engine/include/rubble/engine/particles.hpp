@@ -1,0 +1,39 @@
+// Particles: structure-of-arrays state of the DEM spheres for Newton–Euler (PAPER Eq. 12).
+// Storage order is the cell order of the last broad-phase rebuild; `id` is stable across re-sorts.
+#pragma once
+
+#include "rubble/engine/types.hpp"
+
+#include <span>
+#include <vector>
+
+namespace rubble {
+
+struct Particles {
+    std::vector<Vec3> x;          ///< centre position at step n
+    std::vector<Vec3> v;          ///< velocity at n - 1/2 (leapfrog)
+    std::vector<Vec3> w;          ///< angular velocity at n - 1/2 (empty when rotation is off)
+    std::vector<Vec3> x_build;    ///< position at the last broad-phase rebuild (Verlet trigger)
+    std::vector<double> r;        ///< radius
+    std::vector<double> m;        ///< mass
+    std::vector<double> inv_m;    ///< 1 / mass
+    std::vector<double> inv_inertia;  ///< 1 / (2/5 m r^2) (rotation only)
+    std::vector<double> kr;       ///< bulk modulus * radius, what the DES stiffness rule mixes
+    std::vector<std::uint16_t> material;
+    std::vector<Index> id;        ///< stable identifier, 0..N-1 at creation
+    /// Energy dissipated by the contacts this particle owns, per mechanism (EnergyLedger sums them).
+    std::vector<double> dissipated_normal, dissipated_tangential, dissipated_friction, dissipated_rolling;
+
+    std::size_t size() const { return x.size(); }
+    bool rotating() const { return !w.empty(); }
+
+    /// Appends one sphere at rest-free state; mass and inertia from density.
+    void add(const Vec3& position, const Vec3& velocity, double radius, double density,
+             double bulk_modulus, std::uint16_t material_id);
+    /// Allocates or drops the angular velocity array (rotation only when some friction is non-zero).
+    void enableRotation(bool on);
+    /// Reorders every per-particle array so that new slot s holds old slot order[s].
+    void permute(std::span<const Index> order);
+};
+
+}  // namespace rubble

@@ -1,0 +1,47 @@
+// Scene: everything one simulation advances (state, walls, contact table and lists, clock,
+// settings, energy ledger). No globals: several Scenes can live in one process.
+#pragma once
+
+#include "rubble/engine/contact_list.hpp"
+#include "rubble/engine/contact_table.hpp"
+#include "rubble/engine/energy.hpp"
+#include "rubble/engine/particles.hpp"
+#include "rubble/engine/walls.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rubble {
+
+/// Knobs of the time loop and its stability guards (scene keys simulation.*).
+struct SimulationSettings {
+    double end_time = 1.0;
+    double dt_fixed = 0.0;             ///< > 0: use this step (refused if above the critical step)
+    double dt_safety = 0.2;            ///< dt = dt_safety * critical step otherwise
+    double output_interval = 0.01;
+    Vec3 gravity = Vec3(0.0, 0.0, -9.81);
+    double skin = 0.0;                 ///< Verlet skin; 0 = 0.1 * smallest diameter
+    double max_overlap_ratio = 0.5;    ///< stop when overlap / min radius exceeds this
+    double max_energy_growth = 0.1;    ///< stop when energy exceeds its sources by this share of the energy in play
+};
+
+struct Scene {
+    std::string name = "scene";
+    Particles particles;
+    Walls walls;
+    ContactTable contact_table;
+    PairContacts pairs;
+    WallContacts wall_contacts;
+    SimulationSettings settings;
+    EnergyLedger energy;
+
+    double time = 0.0;
+    double dt = 0.0;
+    std::uint64_t step = 0;
+    std::uint64_t rebuilds = 0;
+
+    bool friction() const { return particles.rotating(); }
+    double skin() const;
+};
+
+}  // namespace rubble

@@ -1,0 +1,119 @@
+// Pass 1: particle–particle contact forces (Eq. 13-17), one task per block of owner rows; each
+// contact's force goes into its own slot, each owner's dissipation into its own accumulators.
+#include "rubble/engine/dem/contact_kernels.hpp"
+#include "rubble/engine/dem/dem_passes.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+
+namespace rubble::dem {
+
+namespace {
+constexpr std::size_t kGrain = 1024;
+
+PairPassResult join(PairPassResult a, const PairPassResult& b) {
+    if (b.max_overlap_ratio > a.max_overlap_ratio) {
+        a.max_overlap_ratio = b.max_overlap_ratio;
+        a.worst_a = b.worst_a;
+        a.worst_b = b.worst_b;
+    }
+    a.elastic += b.elastic;
+    return a;
+}
+}  // namespace
+
+template <bool Friction, bool Rolling>
+PairPassResult pairForces(Scene& scene, bool measure_energy) {
+    Particles& p = scene.particles;
+    PairContacts& pc = scene.pairs;
+    const ContactTable& table = scene.contact_table;
+    const double dt = scene.dt;
+    const std::size_t n = p.size();
+    return tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<std::size_t>(0, n, kGrain), PairPassResult{},
+        [&](const tbb::blocked_range<std::size_t>& range, PairPassResult acc) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const Vec3 xi = p.x[i], vi = p.v[i];
+                const double ri = p.r[i], kri = p.kr[i], inv_mi = p.inv_m[i];
+                const std::uint16_t mi = p.material[i];
+                Vec3 wi = Vec3::Zero();
+                if constexpr (Friction) wi = p.w[i];
+                Dissipation diss;
+                for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
+                    const Index j = pc.other[k];
+                    const Vec3 d = xi - p.x[j];
+                    const double dist2 = d.squaredNorm();
+                    const double reach = ri + p.r[j];
+                    if (dist2 >= reach * reach) {  // a candidate, not a contact
+                        if (pc.damping_force_prev[k] != 0.0) {
+                            const Vec3 n = d / std::sqrt(dist2);
+                            closeNormalDashpot(-(vi - p.v[j]).dot(n), dt, pc.damping_force_prev[k], diss);
+                        }
+                        pc.force[k].setZero();
+                        if constexpr (Friction) {
+                            if (pc.tangential_damping_prev[k] != Vec3::Zero()) {
+                                const Vec3 n = d / std::sqrt(dist2);
+                                const Vec3 u = vi - p.v[j] - (ri * wi + p.r[j] * p.w[j]).cross(n);
+                                closeTangentialDashpot(u - u.dot(n) * n, dt, pc.tangential_damping_prev[k], diss);
+                            }
+                            pc.shear[k].setZero();
+                            pc.torque_arm[k].setZero();
+                        }
+                        if constexpr (Rolling) pc.rolling[k].setZero();
+                        continue;
+                    }
+                    const double dist = std::sqrt(dist2);
+                    const Vec3 n = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+                    const double rj = p.r[j];
+                    const double delta = reach - dist;
+                    const ContactPairParameters& par = table(mi, p.material[j]);
+                    const double kn = normalStiffness(par, kri, p.kr[j]);
+                    const double mstar = 1.0 / (inv_mi + p.inv_m[j]);
+                    const double root_mk = std::sqrt(mstar * kn);
+                    Vec3 vrel = vi - p.v[j];
+                    if constexpr (Friction) vrel -= (ri * wi + rj * p.w[j]).cross(n);
+                    const double ddot = -vrel.dot(n);
+                    const double fn = normalForce(kn, 2.0 * par.damping_normal * root_mk, delta, ddot, dt,
+                                                  pc.damping_force_prev[k], diss);
+                    Vec3 f = fn * n;
+                    double kt = 0.0;
+                    if constexpr (Friction) {
+                        kt = par.shear_k * kn;
+                        const double ct = 2.0 * par.damping_tangential * std::sqrt(par.shear_k) * root_mk;
+                        const Vec3 vt = vrel + ddot * n;
+                        const Vec3 ft = tangentialForce(pc.shear[k], pc.tangential_damping_prev[k], n, vt, kt, ct, par.friction * fn, dt, diss);
+                        f += ft;
+                        pc.torque_arm[k] = n.cross(ft);
+                        if constexpr (Rolling)
+                            pc.rolling[k] = rollingMoment(wi - p.w[j], n, par.rolling_friction, fn, ri * rj / (ri + rj),
+                                                          dt, diss);
+                    }
+                    pc.force[k] = f;
+                    const double ratio = delta / std::min(ri, rj);
+                    if (ratio > acc.max_overlap_ratio) {
+                        acc.max_overlap_ratio = ratio;
+                        acc.worst_a = p.id[i];
+                        acc.worst_b = p.id[j];
+                    }
+                    if (measure_energy)
+                        acc.elastic += contactElasticEnergy(kn, delta, kt, Friction ? pc.shear[k] : Vec3::Zero());
+                }
+                p.dissipated_normal[i] += diss.normal;
+                if constexpr (Friction) {
+                    p.dissipated_tangential[i] += diss.tangential;
+                    p.dissipated_friction[i] += diss.friction;
+                }
+                if constexpr (Rolling) p.dissipated_rolling[i] += diss.rolling;
+            }
+            return acc;
+        },
+        join);
+}
+
+template PairPassResult pairForces<false, false>(Scene&, bool);
+template PairPassResult pairForces<true, false>(Scene&, bool);
+template PairPassResult pairForces<true, true>(Scene&, bool);
+
+}  // namespace rubble::dem

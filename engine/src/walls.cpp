@@ -1,0 +1,117 @@
+// Rigid walls: primitive construction, closest-point queries (Ericson, Real-Time Collision
+// Detection §5.1.5 for triangles) and prescribed translation.
+#include "rubble/engine/walls.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rubble {
+
+namespace {
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0.0 && d2 <= 0.0) return a;
+    const Vec3 bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0.0 && d4 <= d3) return b;
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + ab * (d1 / (d1 - d3));
+    const Vec3 cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0.0 && d5 <= d6) return c;
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + ac * (d2 / (d2 - d6));
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    const double denom = 1.0 / (va + vb + vc);
+    return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+WallProximity fromClosestPoint(const Vec3& p, const Vec3& q, const Vec3& fallback_normal) {
+    const Vec3 d = p - q;
+    const double dist = d.norm();
+    if (dist > 0.0) return {d / dist, dist};
+    return {fallback_normal, 0.0};
+}
+}  // namespace
+
+WallProximity wallProximity(const WallPrimitive& prim, const Vec3& p) {
+    switch (prim.kind) {
+    case WallPrimitive::Kind::Plane:
+        return {prim.b, (p - prim.a).dot(prim.b)};
+    case WallPrimitive::Kind::Triangle: {
+        const Vec3 q = closestPointOnTriangle(p, prim.a, prim.b, prim.c);
+        return fromClosestPoint(p, q, (prim.b - prim.a).cross(prim.c - prim.a).normalized());
+    }
+    case WallPrimitive::Kind::SolidBox: {
+        const Vec3 q = p.cwiseMax(prim.a).cwiseMin(prim.b);
+        if (q != p) return fromClosestPoint(p, q, Vec3::UnitZ());
+        // Centre inside the box: push out through the nearest face (negative distance).
+        double best = std::numeric_limits<double>::infinity();
+        Vec3 normal = Vec3::UnitZ();
+        for (int k = 0; k < 3; ++k) {
+            if (p[k] - prim.a[k] < best) { best = p[k] - prim.a[k]; normal = -Vec3::Unit(k); }
+            if (prim.b[k] - p[k] < best) { best = prim.b[k] - p[k]; normal = Vec3::Unit(k); }
+        }
+        return {normal, -best};
+    }
+    }
+    return {Vec3::UnitZ(), std::numeric_limits<double>::infinity()};
+}
+
+Index Walls::addWall(Wall wall) {
+    walls.push_back(std::move(wall));
+    return static_cast<Index>(walls.size() - 1);
+}
+
+void Walls::addPlane(Index wall, const Vec3& point, const Vec3& normal) {
+    const double len = normal.norm();
+    if (!(len > 0.0)) throw std::invalid_argument("wall '" + walls[wall].name + "': plane normal is zero");
+    primitives.push_back({WallPrimitive::Kind::Plane, wall, point, normal / len, Vec3::Zero()});
+}
+
+void Walls::addTriangle(Index wall, const Vec3& a, const Vec3& b, const Vec3& c) {
+    if (!((b - a).cross(c - a).norm() > 0.0))
+        throw std::invalid_argument("wall '" + walls[wall].name + "': degenerate triangle");
+    primitives.push_back({WallPrimitive::Kind::Triangle, wall, a, b, c});
+}
+
+void Walls::addBoxContainer(Index wall, const Vec3& lo, const Vec3& hi, bool open_top) {
+    for (int k = 0; k < 3; ++k) {
+        addPlane(wall, lo, Vec3::Unit(k));
+        if (k < 2 || !open_top) addPlane(wall, hi, -Vec3::Unit(k));
+    }
+    walls[wall].is_box = true;
+    walls[wall].box_min = lo;
+    walls[wall].box_max = hi;
+}
+
+void Walls::addSolidBox(Index wall, const Vec3& lo, const Vec3& hi) {
+    primitives.push_back({WallPrimitive::Kind::SolidBox, wall, lo, hi, Vec3::Zero()});
+    walls[wall].is_box = true;
+    walls[wall].box_min = lo;
+    walls[wall].box_max = hi;
+}
+
+bool Walls::anyMoving() const {
+    return std::any_of(walls.begin(), walls.end(), [](const Wall& w) { return w.velocity != Vec3::Zero(); });
+}
+
+void Walls::advance(double dt) {
+    for (auto& prim : primitives) {
+        const Vec3 shift = walls[prim.wall].velocity * dt;
+        if (shift == Vec3::Zero()) continue;
+        prim.a += shift;
+        if (prim.kind != WallPrimitive::Kind::Plane) prim.b += shift;
+        if (prim.kind == WallPrimitive::Kind::Triangle) prim.c += shift;
+    }
+    for (auto& w : walls) {
+        w.box_min += w.velocity * dt;
+        w.box_max += w.velocity * dt;
+    }
+}
+
+}  // namespace rubble

@@ -1,0 +1,11 @@
+# rubble_materials — constitutive and contact laws as plain kernels (needs only Eigen).
+file(GLOB_RECURSE RUBBLE_MATERIALS_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+if(RUBBLE_MATERIALS_SOURCES)
+  add_library(rubble_materials ${RUBBLE_MATERIALS_SOURCES})
+  target_include_directories(rubble_materials PUBLIC include)
+  target_link_libraries(rubble_materials PUBLIC Eigen3::Eigen)
+else()  # header-only so far (contact parameters)
+  add_library(rubble_materials INTERFACE)
+  target_include_directories(rubble_materials INTERFACE include)
+  target_link_libraries(rubble_materials INTERFACE Eigen3::Eigen)
+endif()

@@ -1,0 +1,17 @@
+# GoogleTest suites: unit (fast), validation (analytic/published results; label "validation"),
+# cli (command-line contracts and exit codes, run against the built `rubble`).
+include(GoogleTest)
+function(rubble_test_suite name dir labels)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(srcs)
+    add_executable(${name} ${srcs})
+    target_link_libraries(${name} PRIVATE rubble_app rubble_engine rubble_geometry
+      GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb)
+    target_compile_definitions(${name} PRIVATE
+      RUBBLE_BINARY="$<TARGET_FILE:rubble>" RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+rubble_test_suite(rubble_unit_tests unit "unit")
+rubble_test_suite(rubble_validation_tests validation "validation")
+rubble_test_suite(rubble_cli_tests cli "cli")
