@@ -51,6 +51,7 @@ ContactPairParameters readContact(TableReader& t, const ContactPairParameters& b
     p.damping_tangential = t.number("damping_tangential", base.damping_tangential, {0.0, 1.0, false, true});
     p.friction = t.number("friction", base.friction, Range::nonNegative());
     p.rolling_friction = t.number("rolling_friction", base.rolling_friction, Range::nonNegative());
+    p.clip_tension = t.boolean("clip_tension", base.clip_tension);
     return p;
 }
 

@@ -270,10 +270,22 @@ def run_rubble(args, case, rundir):
     w = case["walls"]
     tmpl = string.Template((HERE / "throughput.toml.in").read_text())
     scene = rundir / "throughput.toml"
-    scene.write_text(tmpl.substitute(
+    text = tmpl.substitute(
         end_time=repr(steps * args.dt), dt=repr(args.dt), skin=repr(case["k"]["skin"]),
         file=str(case["csv"]), xmin=repr(w["min"][0]), ymin=repr(w["min"][1]), zmin=repr(w["min"][2]),
-        xmax=repr(w["max"][0]), ymax=repr(w["max"][1]), zmax=repr(w["max"][2])))
+        xmax=repr(w["max"][0]), ymax=repr(w["max"][1]), zmax=repr(w["max"][2]))
+    with open(HERE / "settle.toml", "rb") as f:
+        settle = tomllib.load(f)
+    filled = tomllib.loads(text)
+    material = ("d_min", "d_max", "density", "young", "poisson")
+    for table_name in ("contact", "particles"):
+        for key, value in filled[table_name].items():
+            if table_name == "particles" and key not in material:
+                continue
+            if key in settle[table_name] and settle[table_name][key] != value:
+                raise BenchError(f"throughput.toml.in: [{table_name}] {key} = {value!r} but settle.toml "
+                                 f"has {settle[table_name][key]!r}; keep the two scenes alike")
+    scene.write_text(text)
     out = rundir / "out"
     cmd = timed(rundir / "rss") + [str(args.rubble), "run", str(scene), "--threads", str(case["T"]),
                                    "--out", str(out), "--quiet"]
@@ -373,7 +385,8 @@ def fmt_rate(x):
 def table(rows, meta):
     out = [f"# rubble vs LIGGGHTS vs YADE — settled packing, particle-steps/s (loop only)", "",
            f"- {meta['date']}, {meta['machine']}; dt = {meta['dt']:g} s, skin = {meta['skin']:g} m, "
-           f"{meta['reps']} interleaved repetitions per row",
+           f"{meta['reps']} interleaved repetitions per row; 1-min load average before a run "
+           f"{meta['load'][0]:.2f} to {meta['load'][1]:.2f} (other work on the machine slows every code)",
            f"- packing: {meta['packing']}",
            "- spread = (max - min) / median over the repetitions; ratios = median over repetitions of "
            "rubble / peer, each pair run back to back",
@@ -453,7 +466,8 @@ def main(argv=None):
                 for code in args.codes:
                     rundir = case_dir / f"{code}-T{t}-rep{rep}"
                     rundir.mkdir(parents=True, exist_ok=True)
-                    rec = dict(code=code, N=count, T=t, rep=rep, started=time.time())
+                    rec = dict(code=code, N=count, T=t, rep=rep, started=time.time(),
+                               load_before=os.getloadavg()[0])
                     try:
                         rec.update(RUNNERS[code](args, case, rundir))
                         rec["rss_kib"], rec["rss_processes"] = peak_rss_kib(rundir / "rss")
@@ -465,10 +479,12 @@ def main(argv=None):
                         log(f"{code} N={count} T={t} rep {rep} FAILED: {e}")
                     rec["seconds"] = time.time() - rec["started"]
                     runs.append(rec)
+        data.unlink(missing_ok=True)  # the LIGGGHTS copy of the packing; the CSV stays in the cache
     rows = summarise(runs, args.codes, sorted({r["N"] for r in runs}), args.threads)
     meta = dict(date=time.strftime("%Y-%m-%d %H:%M"), machine=f"{platform.node()} {cpu_name()} "
                 f"({os.cpu_count()} cores)", dt=args.dt, skin=k["skin"], reps=args.reps,
                 steps=args.steps, yade_steps=args.yade_steps, packing="; ".join(packings),
+                load=[min(r["load_before"] for r in runs), max(r["load_before"] for r in runs)],
                 liggghts_mean_pair=mean_pair_constants(k) if "liggghts" in args.codes else None,
                 command=shlex.join([sys.argv[0]] + (argv if argv is not None else sys.argv[1:])))
     md = table(rows, meta)

@@ -147,7 +147,8 @@ RunOutcome Simulation::run(OutputSink& sink) {
     StepState state;
     const auto start = Clock::now();
     auto last_progress = start;
-    for (std::uint64_t n = 0; n < total; ++n) {
+    const std::uint64_t first = scene_.step;  // a run continues where the last one stopped
+    for (std::uint64_t n = first; n < total; ++n) {
         state.measure_energy = (n % every == 0) || n + 1 == total;
         for (auto& engine : pipeline_) {
             const auto t0 = Clock::now();
@@ -173,7 +174,7 @@ RunOutcome Simulation::run(OutputSink& sink) {
                                           state.particles.max_wall_overlap_ratio});
         scene_.time = static_cast<double>(n + 1) * scene_.dt;
         scene_.step = n + 1;
-        out.steps = n + 1;
+        out.steps = n + 1 - first;
         if (!out.stable) break;
         if (!state.particles.finite) {
             out.stable = false;
@@ -199,7 +200,7 @@ RunOutcome Simulation::run(OutputSink& sink) {
                 last_progress = now;
                 const double secs = std::chrono::duration<double>(now - start).count();
                 sink.progress(scene_, static_cast<double>(n + 1) / static_cast<double>(total),
-                              static_cast<double>(n + 1) / secs);
+                              static_cast<double>(n + 1 - first) / secs);
             }
         }
     }

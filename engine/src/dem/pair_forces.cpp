@@ -76,14 +76,14 @@ PairPassResult pairForces(Scene& scene, bool measure_energy) {
                     if constexpr (Friction) vrel -= (ri * wi + rj * p.w[j]).cross(n);
                     const double ddot = -vrel.dot(n);
                     const double fn = normalForce(kn, 2.0 * par.damping_normal * root_mk, delta, ddot, dt,
-                                                  pc.damping_force_prev[k], diss);
+                                                  par.clip_tension, pc.damping_force_prev[k], diss);
                     Vec3 f = fn * n;
                     double kt = 0.0;
                     if constexpr (Friction) {
                         kt = par.shear_k * kn;
                         const double ct = 2.0 * par.damping_tangential * std::sqrt(par.shear_k) * root_mk;
                         const Vec3 vt = vrel + ddot * n;
-                        const Vec3 ft = tangentialForce(pc.shear[k], pc.tangential_damping_prev[k], n, vt, kt, ct, par.friction * fn, dt, diss);
+                        const Vec3 ft = tangentialForce(pc.shear[k], pc.tangential_damping_prev[k], n, vt, kt, ct, par.friction * std::max(fn, 0.0), dt, diss);
                         f += ft;
                         pc.torque_arm[k] = n.cross(ft);
                         if constexpr (Rolling)

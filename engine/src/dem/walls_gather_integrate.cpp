@@ -99,13 +99,14 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
                     if constexpr (Friction) vrel -= ri * wi.cross(n);
                     const double ddot = -vrel.dot(n);
                     const double fn =
-                        normalForce(kn, 2.0 * par.damping_normal * root_mk, delta, ddot, dt, wc.damping_force_prev[k], diss);
+                        normalForce(kn, 2.0 * par.damping_normal * root_mk, delta, ddot, dt, par.clip_tension,
+                                    wc.damping_force_prev[k], diss);
                     Vec3 fc = fn * n;
                     double kt = 0.0;
                     if constexpr (Friction) {
                         kt = par.shear_k * kn;
                         const double ct = 2.0 * par.damping_tangential * std::sqrt(par.shear_k) * root_mk;
-                        const Vec3 ft = tangentialForce(wc.shear[k], wc.tangential_damping_prev[k], n, vrel + ddot * n, kt, ct, par.friction * fn, dt, diss);
+                        const Vec3 ft = tangentialForce(wc.shear[k], wc.tangential_damping_prev[k], n, vrel + ddot * n, kt, ct, par.friction * std::max(fn, 0.0), dt, diss);
                         fc += ft;
                         t -= ri * n.cross(ft);
                         if constexpr (Rolling) t += rollingMoment(wi, n, par.rolling_friction, fn, ri, dt, diss);

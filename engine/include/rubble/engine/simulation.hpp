@@ -53,6 +53,8 @@ public:
 
     const CriticalStep& critical() const { return critical_; }
     std::vector<std::string> describePipeline() const;
+    /// Advances from the scene's current step to settings.end_time (call again with a later
+    /// end_time to continue).
     RunOutcome run(OutputSink& sink);
 
 private:

@@ -16,6 +16,7 @@ struct ContactPairParameters {
     double damping_tangential = 0.0;   ///< eta_t, ratio of the tangential dashpot
     double friction = 0.0;             ///< Coulomb coefficient mu
     double rolling_friction = 0.0;     ///< mu_r: rolling moment = mu_r * F_n * R*
+    bool clip_tension = true;          ///< F_n >= 0 (the dashpot never pulls); false = textbook linear law
 };
 
 /// Bulk modulus kappa = E / (3 (1 - 2 nu)) (Eq. 16).

@@ -6,6 +6,7 @@
 
 #include "rubble/engine/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rubble::dem {
@@ -15,15 +16,24 @@ struct Dissipation {
     double normal = 0.0, tangential = 0.0, friction = 0.0, rolling = 0.0;
 };
 
-/// Normal force magnitude (>= 0) for overlap delta and overlap rate ddot. damping_force_prev holds
-/// the dashpot force of the last step: the dashpot's work is counted as (f_prev + f) / 2 * ddot * dt,
-/// which with leapfrog's half-step velocities is its exact discrete work.
-inline double normalForce(double kn, double cn, double delta, double ddot, double dt, double& damping_force_prev,
-                          Dissipation& diss) {
-    const double elastic = kn * delta;
+/// Normal force for overlap delta and overlap rate ddot (>= 0 when clip_tension). damping_force_prev
+/// holds the dashpot force of the last step: the dashpot's work is counted as (f_prev + f) / 2 * ddot
+/// * dt, which with leapfrog's half-step velocities is its exact discrete work.
+inline double normalForce(double kn, double cn, double delta, double ddot, double dt, bool clip_tension,
+                          double& damping_force_prev, Dissipation& diss) {
+    // Leapfrog applies F(t_n) over [t_n - dt/2, t_n + dt/2]. When the contact starts or ends inside
+    // that interval, the spring and dashpot give the impulse of the part in contact (overlap moving
+    // linearly at ddot), so that first touch and separation carry no first-order error.
+    const double travel = std::abs(ddot) * dt;
+    double elastic = kn * delta;
     double damping = cn * ddot;
+    if (delta < travel) {
+        const double in_contact = std::min(1.0, 0.5 + delta / travel);
+        damping *= in_contact;
+        if (delta < 0.5 * travel) elastic = kn * in_contact * in_contact * 0.5 * travel;
+    }
     double fn = elastic + damping;
-    if (fn < 0.0) {  // a contact never pulls: the dashpot gives up what would be tension
+    if (clip_tension && fn < 0.0) {  // a contact never pulls: the dashpot gives up what would be tension
         damping = -elastic;
         fn = 0.0;
     }

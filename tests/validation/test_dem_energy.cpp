@@ -1,0 +1,118 @@
+// Energy conservation and balance of the DEM core (DESIGN "Energy is accounted"), and bitwise
+// determinism across thread counts.
+#include "dem_fixtures.hpp"
+
+#include "rubble/app/run_command.hpp"
+#include "rubble/app/scene_loader.hpp"
+#include "rubble/geometry/box_packing.hpp"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <filesystem>
+#include <random>
+
+using namespace rubble;
+using namespace rubble::test;
+
+namespace {
+
+/// 1000 spheres (10-20 mm) with random velocities of about 1 m/s in a closed box, no gravity.
+Scene gasInABox(double damping, double friction) {
+    ContactPairParameters c;
+    c.damping_normal = damping;
+    c.damping_tangential = damping;
+    c.friction = friction;
+    Scene s = emptyScene(c, Vec3::Zero());
+    geometry::BoxPackingSpec spec;
+    spec.lo = Vec3::Zero();
+    spec.count = 1000;
+    spec.d_min = 0.010;
+    spec.d_max = 0.020;
+    spec.hi = geometry::autoRegionSize(spec.count, spec.d_min, spec.d_max, 0.25, 1.0);
+    const auto packing = geometry::packBox(spec);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> normal(0.0, 0.6);
+    for (std::size_t i = 0; i < packing.centres.size(); ++i)
+        s.particles.add(packing.centres[i], Vec3(normal(rng), normal(rng), normal(rng)), packing.radii[i], kDensity, bulk(), 0);
+    Wall box;
+    box.name = "box";
+    box.material = 1;
+    s.contact_table.resize(2, c);
+    const Index w = s.walls.addWall(box);
+    s.walls.addBoxContainer(w, spec.lo, spec.hi, false);
+    s.settings.output_interval = 1e-3;
+    // 0.05 x the single-contact critical step: the energy error per collision falls steeply with dt
+    // (README, "Energy drift against the time step", has the drift at 0.2, 0.1 and 0.05).
+    s.settings.dt_safety = 0.05;
+    return s;
+}
+
+struct MaxDrift final : OutputSink {
+    double e0 = 0.0, max_drift = 0.0;
+    bool first = true;
+    void frame(const Scene&, const OutputFrame& f) override {
+        const double e = f.energy.total();
+        if (first) {
+            e0 = e;
+            first = false;
+        }
+        max_drift = std::max(max_drift, std::abs(e - e0) / e0);
+    }
+};
+
+}  // namespace
+
+TEST(EnergyLedger, ElasticFrictionlessGasConservesEnergyOver1e5Steps) {
+    Scene s = gasInABox(0.0, 0.0);
+    Simulation sim(s);
+    s.settings.end_time = 1e5 * s.dt;
+    MaxDrift drift;
+    const RunOutcome out = sim.run(drift);
+    ASSERT_TRUE(out.stable) << out.reason;
+    EXPECT_EQ(out.steps, 100000u);
+    EXPECT_GT(s.rebuilds, 10u);                      // the gas really moves
+    EXPECT_GT(s.energy.current.dissipated(), -1.0);  // nothing to dissipate ...
+    EXPECT_EQ(s.energy.current.dissipated(), 0.0);   // ... and nothing is
+    EXPECT_LT(drift.max_drift, 1e-3);
+}
+
+TEST(EnergyLedger, DampedGasBalancesDissipation) {
+    Scene s = gasInABox(0.3, 0.0);
+    Simulation sim(s);
+    s.settings.end_time = 2e4 * s.dt;
+    NullSink sink;
+    ASSERT_TRUE(sim.run(sink).stable);
+    EXPECT_GT(s.energy.current.dissipated_normal, 0.2 * s.energy.initial.kinetic());  // real dissipation
+    EXPECT_LT(s.energy.max_balance_error, 1e-3);
+}
+
+TEST(EnergyLedger, FrictionalDampedGasBalancesDissipation) {
+    Scene s = gasInABox(0.3, 0.5);
+    Simulation sim(s);
+    s.settings.end_time = 2e4 * s.dt;
+    NullSink sink;
+    ASSERT_TRUE(sim.run(sink).stable);
+    EXPECT_GT(s.energy.current.dissipated_friction, 0.0);
+    EXPECT_GT(s.energy.current.dissipated_tangential, 0.0);
+    EXPECT_LT(s.energy.max_balance_error, 1e-3);
+}
+
+TEST(Determinism, PackingIsBitwiseEqualOnOneAndTwoThreads) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rubble_determinism";
+    std::string digest[2];
+    for (int threads : {1, 2}) {
+        app::LoadedScene loaded = app::loadScene(std::filesystem::path(RUBBLE_SOURCE_DIR) / "scenes/packing.toml",
+                                                 {"particles.count=5000", "output.fields=false",
+                                                  "output.final_particles=false"});
+        loaded.scene.settings.end_time = 2000 * 0.2 * criticalStep(loaded.scene).dt;
+        app::RunOptions options;
+        options.threads = threads;
+        options.out_dir = dir / std::to_string(threads);
+        const auto summary = app::runScene(loaded, options);
+        EXPECT_EQ(summary["steps"].get<int>(), 2000);
+        EXPECT_GT(summary["rebuilds"].get<int>(), 5);
+        digest[threads - 1] = summary["state_digest"].get<std::string>();
+    }
+    EXPECT_EQ(digest[0], digest[1]);
+}
