@@ -5,6 +5,8 @@
 #include "rubble/app/toml_reader.hpp"
 #include "rubble/geometry/box_packing.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -75,11 +77,13 @@ std::vector<std::vector<double>> readCsv(const std::string& scene_file, const st
         std::vector<double> row;
         std::stringstream ls(line);
         for (std::string cell; std::getline(ls, cell, ',');) {
-            try {
-                row.push_back(std::stod(cell));
-            } catch (const std::exception&) {
-                throw sceneError(scene_file, key, "\"" + path + "\"", "line " + std::to_string(line_no) + ": '" + cell + "' is not a number");
-            }
+            char* end = nullptr;
+            const double v = std::strtod(cell.c_str(), &end);
+            while (end && (*end == ' ' || *end == '\r')) ++end;
+            if (cell.empty() || end == cell.c_str() || *end != '\0' || !std::isfinite(v))
+                throw sceneError(scene_file, key, "\"" + path + "\"",
+                                 "line " + std::to_string(line_no) + ": '" + cell + "' is not a finite number");
+            row.push_back(v);
         }
         if (row.size() != header.size())
             throw sceneError(scene_file, key, "\"" + path + "\"", "line " + std::to_string(line_no) + " has " +
@@ -121,8 +125,10 @@ void readParticles(TableReader t, LoadedScene& out, Region& region) {
             t.fail("velocities", std::to_string(v.size()) + " values", "needs one velocity per position or none");
         addAll(x, r, v);
     } else if (source == "file") {
-        const std::string path = t.string("file", "");
+        std::string path = t.string("file", "");
         if (path.empty()) t.fail("file", "", "source = \"file\" needs particles.file");
+        if (std::filesystem::path(path).is_relative())  // relative to the scene file's folder
+            path = (std::filesystem::path(file).parent_path() / path).lexically_normal().string();
         std::vector<std::string> header;
         const auto rows = readCsv(file, t.fullKey("file"), path, header);
         std::map<std::string, std::size_t> col;

@@ -181,7 +181,8 @@ def synthetic_packing(args, n, k):
                                         indent=1))
         dump.unlink()
     meta = json.loads(meta_path.read_text())
-    return csv_path, meta["walls"], meta["particles"], f"synthetic lattice, LIGGGHTS-settled {meta['settle_steps']} x {meta['dt']:g} s"
+    source = f"synthetic lattice, LIGGGHTS-settled {meta['settle_steps']} x {meta['dt']:g} s"
+    return csv_path, meta["walls"], meta["particles"], source
 
 
 def read_last_dump(path):

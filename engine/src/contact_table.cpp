@@ -2,6 +2,7 @@
 #include "rubble/engine/contact_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rubble {
 
@@ -11,6 +12,22 @@ void ContactTable::resize(std::size_t materials, const ContactPairParameters& de
         for (std::size_t b = 0; b < std::min(n_, materials); ++b) grown[a * materials + b] = pairs_[a * n_ + b];
     n_ = materials;
     pairs_.swap(grown);
+    derive();
+}
+
+void ContactTable::set(std::uint16_t a, std::uint16_t b, const ContactPairParameters& p) {
+    pairs_[a * n_ + b] = p;
+    pairs_[b * n_ + a] = p;
+    derive();
+}
+
+void ContactTable::derive() {
+    laws_.resize(pairs_.size());
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        const ContactPairParameters& p = pairs_[k];
+        laws_[k] = {p.kn_absolute,         p.norm_k,     p.shear_k,          2.0 * p.damping_normal,
+                    2.0 * p.damping_tangential * std::sqrt(p.shear_k), p.friction, p.rolling_friction, p.clip_tension};
+    }
 }
 
 bool ContactTable::anyFriction() const {

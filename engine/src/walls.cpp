@@ -30,11 +30,13 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
     return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-WallProximity fromClosestPoint(const Vec3& p, const Vec3& q, const Vec3& fallback_normal) {
+/// Normal from the closest point q; within round-off of the surface (relative to its size) the
+/// direction of p - q is noise, so the fallback normal is used.
+WallProximity fromClosestPoint(const Vec3& p, const Vec3& q, const Vec3& fallback_normal, double size) {
     const Vec3 d = p - q;
     const double dist = d.norm();
-    if (dist > 0.0) return {d / dist, dist};
-    return {fallback_normal, 0.0};
+    if (dist > 1e-12 * size) return {d / dist, dist};
+    return {fallback_normal, dist};
 }
 }  // namespace
 
@@ -44,11 +46,12 @@ WallProximity wallProximity(const WallPrimitive& prim, const Vec3& p) {
         return {prim.b, (p - prim.a).dot(prim.b)};
     case WallPrimitive::Kind::Triangle: {
         const Vec3 q = closestPointOnTriangle(p, prim.a, prim.b, prim.c);
-        return fromClosestPoint(p, q, (prim.b - prim.a).cross(prim.c - prim.a).normalized());
+        const Vec3 ab = prim.b - prim.a, ac = prim.c - prim.a;
+        return fromClosestPoint(p, q, ab.cross(ac).normalized(), ab.norm() + ac.norm());
     }
     case WallPrimitive::Kind::SolidBox: {
         const Vec3 q = p.cwiseMax(prim.a).cwiseMin(prim.b);
-        if (q != p) return fromClosestPoint(p, q, Vec3::UnitZ());
+        if (q != p) return fromClosestPoint(p, q, Vec3::UnitZ(), (prim.b - prim.a).norm());
         // Centre inside the box: push out through the nearest face (negative distance).
         double best = std::numeric_limits<double>::infinity();
         Vec3 normal = Vec3::UnitZ();

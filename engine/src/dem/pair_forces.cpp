@@ -64,36 +64,40 @@ PairPassResult pairForces(Scene& scene, bool measure_energy) {
                         if constexpr (Rolling) pc.rolling[k].setZero();
                         continue;
                     }
-                    const double dist = std::sqrt(dist2);
-                    const Vec3 n = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+                    const double inv_dist = dist2 > 0.0 ? 1.0 / std::sqrt(dist2) : 0.0;
+                    const Vec3 n = dist2 > 0.0 ? Vec3(d * inv_dist) : Vec3::UnitZ();
                     const double rj = p.r[j];
-                    const double delta = reach - dist;
-                    const ContactPairParameters& par = table(mi, p.material[j]);
-                    const double kn = normalStiffness(par, kri, p.kr[j]);
-                    const double mstar = 1.0 / (inv_mi + p.inv_m[j]);
-                    const double root_mk = std::sqrt(mstar * kn);
+                    const double delta = reach - dist2 * inv_dist;
+                    const PairLaw& law = table.law(mi, p.material[j]);
+                    // k_n (Eq. 16) and m* k_n share one division: m* k_n = k_n / (1/m_i + 1/m_j).
+                    const double inv_m_sum = inv_mi + p.inv_m[j];
+                    double mk;
+                    if (law.kn_absolute > 0.0) mk = law.kn_absolute / inv_m_sum;
+                    else mk = law.norm_k * kri * p.kr[j] / ((kri + p.kr[j]) * inv_m_sum);
+                    const double kn = mk * inv_m_sum;
+                    const double root_mk = std::sqrt(mk);
                     Vec3 vrel = vi - p.v[j];
                     if constexpr (Friction) vrel -= (ri * wi + rj * p.w[j]).cross(n);
                     const double ddot = -vrel.dot(n);
-                    const double fn = normalForce(kn, 2.0 * par.damping_normal * root_mk, delta, ddot, dt,
-                                                  par.clip_tension, pc.damping_force_prev[k], diss);
+                    const double fn = normalForce(kn, law.cn_factor * root_mk, delta, ddot, dt, law.clip_tension,
+                                                  pc.damping_force_prev[k], diss);
                     Vec3 f = fn * n;
                     double kt = 0.0;
                     if constexpr (Friction) {
-                        kt = par.shear_k * kn;
-                        const double ct = 2.0 * par.damping_tangential * std::sqrt(par.shear_k) * root_mk;
+                        kt = law.shear_k * kn;
+                        const double ct = law.ct_factor * root_mk;
                         const Vec3 vt = vrel + ddot * n;
-                        const Vec3 ft = tangentialForce(pc.shear[k], pc.tangential_damping_prev[k], n, vt, kt, ct, par.friction * std::max(fn, 0.0), dt, diss);
+                        const Vec3 ft = tangentialForce(pc.shear[k], pc.tangential_damping_prev[k], n, vt, kt, ct, law.friction * std::max(fn, 0.0), dt, diss);
                         f += ft;
                         pc.torque_arm[k] = n.cross(ft);
                         if constexpr (Rolling)
-                            pc.rolling[k] = rollingMoment(wi - p.w[j], n, par.rolling_friction, fn, ri * rj / (ri + rj),
+                            pc.rolling[k] = rollingMoment(wi - p.w[j], n, law.rolling_friction, fn, ri * rj / (ri + rj),
                                                           dt, diss);
                     }
                     pc.force[k] = f;
-                    const double ratio = delta / std::min(ri, rj);
-                    if (ratio > acc.max_overlap_ratio) {
-                        acc.max_overlap_ratio = ratio;
+                    const double r_small = std::min(ri, rj);
+                    if (delta > acc.max_overlap_ratio * r_small) {
+                        acc.max_overlap_ratio = delta / r_small;
                         acc.worst_a = p.id[i];
                         acc.worst_b = p.id[j];
                     }

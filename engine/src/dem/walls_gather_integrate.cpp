@@ -92,29 +92,30 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
                         wc.force[k].setZero();
                         continue;
                     }
-                    const ContactPairParameters& par = table(p.material[i], wall.material);
-                    const double kn = normalStiffness(par, p.kr[i], kInfinity);
+                    const PairLaw& law = table.law(p.material[i], wall.material);
+                    // Wall limit of Eq. 16 (k_n = NormK K_i r_i) and m* = m_i.
+                    const double kn = law.kn_absolute > 0.0 ? law.kn_absolute : law.norm_k * p.kr[i];
                     const double root_mk = std::sqrt(mi * kn);
                     Vec3 vrel = vi - wall.velocity;
                     if constexpr (Friction) vrel -= ri * wi.cross(n);
                     const double ddot = -vrel.dot(n);
                     const double fn =
-                        normalForce(kn, 2.0 * par.damping_normal * root_mk, delta, ddot, dt, par.clip_tension,
+                        normalForce(kn, law.cn_factor * root_mk, delta, ddot, dt, law.clip_tension,
                                     wc.damping_force_prev[k], diss);
                     Vec3 fc = fn * n;
                     double kt = 0.0;
                     if constexpr (Friction) {
-                        kt = par.shear_k * kn;
-                        const double ct = 2.0 * par.damping_tangential * std::sqrt(par.shear_k) * root_mk;
-                        const Vec3 ft = tangentialForce(wc.shear[k], wc.tangential_damping_prev[k], n, vrel + ddot * n, kt, ct, par.friction * std::max(fn, 0.0), dt, diss);
+                        kt = law.shear_k * kn;
+                        const double ct = law.ct_factor * root_mk;
+                        const Vec3 ft = tangentialForce(wc.shear[k], wc.tangential_damping_prev[k], n, vrel + ddot * n, kt, ct, law.friction * std::max(fn, 0.0), dt, diss);
                         fc += ft;
                         t -= ri * n.cross(ft);
-                        if constexpr (Rolling) t += rollingMoment(wi, n, par.rolling_friction, fn, ri, dt, diss);
+                        if constexpr (Rolling) t += rollingMoment(wi, n, law.rolling_friction, fn, ri, dt, diss);
                     }
                     wc.force[k] = fc;
                     f += fc;
                     acc.wall_work += fc.dot(wall.velocity) * dt;
-                    if (delta / ri > acc.max_wall_overlap_ratio) {
+                    if (delta > acc.max_wall_overlap_ratio * ri) {
                         acc.max_wall_overlap_ratio = delta / ri;
                         acc.worst_wall_particle = p.id[i];
                     }

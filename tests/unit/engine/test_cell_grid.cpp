@@ -117,6 +117,20 @@ void expectMatchesBruteForce(const Cloud& c, double voxel, double skin, std::siz
     EXPECT_EQ(found.size(), expected.size());
     EXPECT_TRUE(found == expected) << "grid pair set differs from brute force (" << found.size() << " vs "
                                    << expected.size() << ")";
+    // Within a voxel the owner is the lower slot.
+    for (std::size_t i = 0; i + 1 < g.row.size(); ++i)
+        for (Index k = g.row[i]; k < g.row[i + 1]; ++k)
+            if (voxelOf(g.sorted.x[i], voxel) == voxelOf(g.sorted.x[g.other[k]], voxel)) {
+                EXPECT_GT(g.other[k], i) << "same-voxel pair owned by the higher slot";
+            }
+    // Mapped back through the permutation, the pairs are brute force's on the original arrays.
+    PairList mapped;
+    for (const auto& [i, j] : found)
+        mapped.emplace_back(std::min(g.order[i], g.order[j]), std::max(g.order[i], g.order[j]));
+    std::sort(mapped.begin(), mapped.end());
+    PairList original = rubble::bruteForcePairs(c.x, c.r, skin);
+    std::sort(original.begin(), original.end());
+    EXPECT_TRUE(mapped == original) << "pairs mapped to original slots differ from brute force";
     if (pair_count) *pair_count = expected.size();
 }
 

@@ -157,7 +157,9 @@ TEST(WallProximity, TriangleEachVertexRegion) {
         const Vec3 p = *v + 0.3 * away + 0.15 * n;
         // In the vertex's Voronoi region: both edges from the vertex point away from p.
         for (const Vec3* w : {&t.a, &t.b, &t.c}) {
-            if (w != v) ASSERT_LE((p - *v).dot(*w - *v), 0.0);
+            if (w != v) {
+                ASSERT_LE((p - *v).dot(*w - *v), 0.0);
+            }
         }
         expectTriangleProximity(t, p, *v, "vertex region");
         expectTriangleProximity(t, *v + 0.5 * away - 0.4 * n, *v, "vertex region, back");

@@ -165,6 +165,8 @@ TEST(AutoRegionSize, AutoRegionFitsTheCountItWasSizedFor) {
     s.hi = autoRegionSize(s.count, s.d_min, s.d_max, 0.3, 1.0);
     const SpherePacking p = packBox(s);
     ASSERT_EQ(p.centres.size(), 500u);
+    // The achieved fraction is 0.3 times (sample mean of d^3 / E[d^3]); over 500 draws of
+    // U[0.01, 0.02] that ratio has a standard deviation of about 2.4 %, so 0.03 is four of them.
     EXPECT_NEAR(p.solid_fraction, 0.3, 0.03) << "the sampled volume follows its expectation";
 }
 

@@ -9,16 +9,26 @@
 
 namespace rubble {
 
+/// The constants of one material pair in the form the contact kernels use them (derived once):
+/// c_n = cn_factor sqrt(m* k_n), c_t = ct_factor sqrt(m* k_n).
+struct PairLaw {
+    double kn_absolute, norm_k, shear_k;
+    double cn_factor;   ///< 2 eta_n
+    double ct_factor;   ///< 2 eta_t sqrt(ShearK)
+    double friction, rolling_friction;
+    bool clip_tension;
+};
+
 class ContactTable {
 public:
     explicit ContactTable(std::size_t materials = 1, ContactPairParameters defaults = {})
-        : n_(materials), pairs_(materials * materials, defaults) {}
+        : n_(materials), pairs_(materials * materials, defaults) {
+        derive();
+    }
     std::size_t materials() const { return n_; }
     const ContactPairParameters& operator()(std::uint16_t a, std::uint16_t b) const { return pairs_[a * n_ + b]; }
-    void set(std::uint16_t a, std::uint16_t b, const ContactPairParameters& p) {
-        pairs_[a * n_ + b] = p;
-        pairs_[b * n_ + a] = p;
-    }
+    const PairLaw& law(std::uint16_t a, std::uint16_t b) const { return laws_[a * n_ + b]; }
+    void set(std::uint16_t a, std::uint16_t b, const ContactPairParameters& p);
     /// Grows the table to `materials`, new pairs taking `defaults`.
     void resize(std::size_t materials, const ContactPairParameters& defaults);
     bool anyFriction() const;
@@ -27,6 +37,8 @@ public:
 private:
     std::size_t n_;
     std::vector<ContactPairParameters> pairs_;
+    std::vector<PairLaw> laws_;
+    void derive();
 };
 
 }  // namespace rubble

@@ -57,9 +57,12 @@ inline Vec3 tangentialForce(Vec3& shear, Vec3& damping_force_prev, const Vec3& n
                             double cap, double dt, Dissipation& diss) {
     const double len2 = shear.squaredNorm();
     if (len2 > 0.0) {  // rigid rotation of the history into the new tangent plane, length kept
-        shear -= shear.dot(n) * n;
-        const double rotated2 = shear.squaredNorm();
-        if (rotated2 > 0.0) shear *= std::sqrt(len2 / rotated2);
+        const double off = shear.dot(n);
+        shear -= off * n;
+        const double off2 = off * off;
+        // sqrt(len2 / (len2 - off2)), by its expansion while the frame turns by less than ~1e-2 rad
+        if (off2 < 1e-4 * len2) shear *= 1.0 + 0.5 * off2 / len2;
+        else if (len2 > off2) shear *= std::sqrt(len2 / (len2 - off2));
     }
     const Vec3 before = shear;
     shear += vt * dt;
