@@ -115,8 +115,8 @@ std::string finalParticlesCsv(const Particles& p) {
 }
 
 std::size_t contactsInTouch(const Scene& scene) {
-    return static_cast<std::size_t>(std::count_if(scene.pairs.force.begin(), scene.pairs.force.end(),
-                                                  [](const Vec3& f) { return f != Vec3::Zero(); }));
+    return static_cast<std::size_t>(std::count_if(scene.pairs.result.begin(), scene.pairs.result.end(),
+                                                  [](const PairForce& r) { return r.force != Vec3::Zero(); }));
 }
 
 std::string hex(std::uint64_t v) {

@@ -197,17 +197,13 @@ void readWalls(std::vector<TableReader> tables, LoadedScene& out, const ContactP
     std::map<std::string, std::size_t> names;
     for (std::size_t w = 0; w < tables.size(); ++w) {
         TableReader& t = tables[w];
-        Wall wall;
-        wall.name = t.string("name", "wall" + std::to_string(w));
-        if (names.count(wall.name)) t.fail("name", "\"" + wall.name + "\"", "another wall has this name");
-        names[wall.name] = w;
-        wall.velocity = t.vector3("velocity", Eigen::Vector3d::Zero());
+        const std::string name = t.string("name", "wall" + std::to_string(w));
+        if (names.count(name)) t.fail("name", "\"" + name + "\"", "another wall has this name");
+        names[name] = w;
+        const Eigen::Vector3d velocity = t.vector3("velocity", Eigen::Vector3d::Zero());
         const std::string type = t.string("type", "", {"plane", "box", "solid_box", "mesh"});
         if (type.empty()) t.fail("type", "", "each wall needs type = plane | box | solid_box | mesh");
-        const std::uint16_t material = static_cast<std::uint16_t>(1 + w);
-        wall.material = material;
-        const ContactPairParameters par = readContact(t, particle_contact);
-        const Index id = s.walls.addWall(wall);
+        const Index id = s.addWall(name, readContact(t, particle_contact), velocity);
         if (type == "plane") {
             const Eigen::Vector3d normal = t.vector3("normal", Eigen::Vector3d::UnitZ());
             if (!(normal.norm() > 0.0)) t.fail("normal", "[0, 0, 0]", "must be non-zero");
@@ -241,8 +237,6 @@ void readWalls(std::vector<TableReader> tables, LoadedScene& out, const ContactP
                 s.walls.addTriangle(id, a, b, c);
             }
         }
-        s.contact_table.resize(2 + w, particle_contact);
-        s.contact_table.set(0, material, par);
         t.finish();
     }
 }

@@ -11,4 +11,14 @@ double Scene::skin() const {
     return 0.2 * *std::min_element(particles.r.begin(), particles.r.end());
 }
 
+Index Scene::addWall(const std::string& wall_name, const ContactPairParameters& contact, const Vec3& velocity) {
+    Wall w;
+    w.name = wall_name;
+    w.velocity = velocity;
+    w.material = static_cast<std::uint16_t>(contact_table.materials());
+    contact_table.resize(contact_table.materials() + 1, contact_table(0, 0));
+    contact_table.set(0, w.material, contact);
+    return walls.addWall(w);
+}
+
 }  // namespace rubble

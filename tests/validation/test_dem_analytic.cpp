@@ -9,64 +9,6 @@
 using namespace rubble;
 using namespace rubble::test;
 
-namespace {
-
-constexpr double kRadius = 0.01;
-
-ContactPairParameters frictionless(double eta, bool clip) {
-    ContactPairParameters p;
-    p.damping_normal = eta;
-    p.clip_tension = clip;
-    return p;
-}
-
-/// Restitution of the clipped law (F_n >= 0) from the closed-form damped oscillation: the contact
-/// ends when k delta + c ddot = 0 during restitution (Schwager & Poeschel 2007), with the velocity
-/// there as the rebound velocity.
-double clippedRestitution(double eta) {
-    const double w0 = 1.0, wd = std::sqrt(1.0 - eta * eta);
-    // delta(t) = (v0/wd) e^{-eta t} sin(wd t), v0 = 1; ddot(t) = e^{-eta t}(cos(wd t) - eta/wd sin(wd t)).
-    const auto force = [&](double t) {
-        const double e = std::exp(-eta * w0 * t);
-        const double delta = e * std::sin(wd * t) / wd;
-        const double ddot = e * (std::cos(wd * t) - eta / wd * std::sin(wd * t));
-        return delta + 2.0 * eta * ddot;
-    };
-    double lo = M_PI / (2.0 * wd), hi = M_PI / wd;  // force changes sign in here
-    for (int it = 0; it < 200; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (force(mid) > 0.0 ? lo : hi) = mid;
-    }
-    const double t = 0.5 * (lo + hi);
-    return -std::exp(-eta * t) * (std::cos(wd * t) - eta / wd * std::sin(wd * t));
-}
-
-double headOnRestitution(double eta, bool clip) {
-    Scene s = emptyScene(frictionless(eta, clip), Vec3::Zero());
-    const double v0 = 0.5;
-    s.particles.add(Vec3(-kRadius - 1e-4, 0, 0), Vec3(v0, 0, 0), kRadius, kDensity, bulk(), 0);
-    s.particles.add(Vec3(kRadius + 1e-4, 0, 0), Vec3(-v0, 0, 0), kRadius, kDensity, bulk(), 0);
-    s.settings.dt_safety = 0.02;  // ~150 steps per contact; README has e against dt_safety
-    Simulation sim(s);
-    runTo(sim, s, 0.02);  // approach (0.4 ms) + contact (~1 ms) + separation
-    const auto& p = s.particles;
-    const Index a = p.id[0] == 0 ? 0 : 1, b = 1 - a;
-    return -(p.v[a].x() - p.v[b].x()) / (2.0 * v0);
-}
-
-double wallRestitution(double eta, bool clip) {
-    Scene s = emptyScene(frictionless(eta, clip), Vec3::Zero());
-    addPlaneWall(s, Vec3::Zero(), Vec3::UnitZ(), frictionless(eta, clip));
-    const double v0 = 0.5;
-    s.particles.add(Vec3(0, 0, kRadius + 1e-4), Vec3(0, 0, -v0), kRadius, kDensity, bulk(), 0);
-    s.settings.dt_safety = 0.02;  // ~150 steps per contact; README has e against dt_safety
-    Simulation sim(s);
-    runTo(sim, s, 0.02);
-    return s.particles.v[0].z() / v0;
-}
-
-}  // namespace
-
 class Restitution : public ::testing::TestWithParam<double> {};
 
 TEST_P(Restitution, HeadOnCollisionMatchesAnalytic) {

@@ -4,64 +4,14 @@
 
 #include "rubble/app/run_command.hpp"
 #include "rubble/app/scene_loader.hpp"
-#include "rubble/geometry/box_packing.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <filesystem>
-#include <random>
 
 using namespace rubble;
 using namespace rubble::test;
-
-namespace {
-
-/// 1000 spheres (10-20 mm) with random velocities of about 1 m/s in a closed box, no gravity.
-Scene gasInABox(double damping, double friction) {
-    ContactPairParameters c;
-    c.damping_normal = damping;
-    c.damping_tangential = damping;
-    c.friction = friction;
-    Scene s = emptyScene(c, Vec3::Zero());
-    geometry::BoxPackingSpec spec;
-    spec.lo = Vec3::Zero();
-    spec.count = 1000;
-    spec.d_min = 0.010;
-    spec.d_max = 0.020;
-    spec.hi = geometry::autoRegionSize(spec.count, spec.d_min, spec.d_max, 0.25, 1.0);
-    const auto packing = geometry::packBox(spec);
-    std::mt19937_64 rng(7);
-    std::normal_distribution<double> normal(0.0, 0.6);
-    for (std::size_t i = 0; i < packing.centres.size(); ++i)
-        s.particles.add(packing.centres[i], Vec3(normal(rng), normal(rng), normal(rng)), packing.radii[i], kDensity, bulk(), 0);
-    Wall box;
-    box.name = "box";
-    box.material = 1;
-    s.contact_table.resize(2, c);
-    const Index w = s.walls.addWall(box);
-    s.walls.addBoxContainer(w, spec.lo, spec.hi, false);
-    s.settings.output_interval = 1e-3;
-    // 0.05 x the single-contact critical step: the energy error per collision falls steeply with dt
-    // (README, "Energy drift against the time step", has the drift at 0.2, 0.1 and 0.05).
-    s.settings.dt_safety = 0.05;
-    return s;
-}
-
-struct MaxDrift final : OutputSink {
-    double e0 = 0.0, max_drift = 0.0;
-    bool first = true;
-    void frame(const Scene&, const OutputFrame& f) override {
-        const double e = f.energy.total();
-        if (first) {
-            e0 = e;
-            first = false;
-        }
-        max_drift = std::max(max_drift, std::abs(e - e0) / e0);
-    }
-};
-
-}  // namespace
 
 TEST(EnergyLedger, ElasticFrictionlessGasConservesEnergyOver1e5Steps) {
     Scene s = gasInABox(0.0, 0.0);

@@ -51,7 +51,7 @@ PairPassResult pairForces(Scene& scene, bool measure_energy) {
                             const Vec3 n = d / std::sqrt(dist2);
                             closeNormalDashpot(-(vi - p.v[j]).dot(n), dt, pc.damping_force_prev[k], diss);
                         }
-                        pc.force[k].setZero();
+                        pc.result[k] = PairForce{};
                         if constexpr (Friction) {
                             if (pc.tangential_damping_prev[k] != Vec3::Zero()) {
                                 const Vec3 n = d / std::sqrt(dist2);
@@ -59,7 +59,6 @@ PairPassResult pairForces(Scene& scene, bool measure_energy) {
                                 closeTangentialDashpot(u - u.dot(n) * n, dt, pc.tangential_damping_prev[k], diss);
                             }
                             pc.shear[k].setZero();
-                            pc.torque_arm[k].setZero();
                         }
                         if constexpr (Rolling) pc.rolling[k].setZero();
                         continue;
@@ -89,12 +88,12 @@ PairPassResult pairForces(Scene& scene, bool measure_energy) {
                         const Vec3 vt = vrel + ddot * n;
                         const Vec3 ft = tangentialForce(pc.shear[k], pc.tangential_damping_prev[k], n, vt, kt, ct, law.friction * std::max(fn, 0.0), dt, diss);
                         f += ft;
-                        pc.torque_arm[k] = n.cross(ft);
+                        pc.result[k].torque_arm = n.cross(ft);
                         if constexpr (Rolling)
                             pc.rolling[k] = rollingMoment(wi - p.w[j], n, law.rolling_friction, fn, ri * rj / (ri + rj),
                                                           dt, diss);
                     }
-                    pc.force[k] = f;
+                    pc.result[k].force = f;
                     const double r_small = std::min(ri, rj);
                     if (delta > acc.max_overlap_ratio * r_small) {
                         acc.max_overlap_ratio = delta / r_small;

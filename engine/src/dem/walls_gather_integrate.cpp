@@ -125,14 +125,14 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
 
                 // Gather: owned pairs (+), then pairs where this particle is the other side (-).
                 for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
-                    f += pc.force[k];
-                    if constexpr (Friction) t -= ri * pc.torque_arm[k];
+                    f += pc.result[k].force;
+                    if constexpr (Friction) t -= ri * pc.result[k].torque_arm;
                     if constexpr (Rolling) t += pc.rolling[k];
                 }
                 for (Index q = pc.incoming_row[i]; q < pc.incoming_row[i + 1]; ++q) {
                     const Index k = pc.incoming_pair[q];
-                    f -= pc.force[k];
-                    if constexpr (Friction) t -= ri * pc.torque_arm[k];
+                    f -= pc.result[k].force;
+                    if constexpr (Friction) t -= ri * pc.result[k].torque_arm;
                     if constexpr (Rolling) t -= pc.rolling[k];
                 }
 

@@ -14,16 +14,35 @@ double largestDiameter(const Particles& p) {
     return p.size() ? 2.0 * *std::max_element(p.r.begin(), p.r.end()) : 1.0;
 }
 
-/// History of one contact, keyed so that it survives re-sorting: key = (id_a << 32 | id_b);
-/// vectors are in the view of the body with id_a.
+/// History of one contact, filed under the stable id `a` of its first body; vectors are in the
+/// view of body a, `b` is the other body's id (or a wall primitive's index).
 struct History {
-    std::uint64_t key;
+    Index b;
     Vec3 shear;
     Vec3 tangential_damping;
     double damping_force_prev;
 };
 
-std::uint64_t pairKey(Index a, Index b) { return static_cast<std::uint64_t>(a) << 32 | b; }
+/// Saved histories as a CSR by first id: a lookup scans the few contacts of one body.
+class HistoryStore {
+public:
+    HistoryStore(std::size_t ids, std::vector<std::pair<Index, History>>&& saved) : row_(ids + 1, 0) {
+        for (const auto& s : saved) ++row_[s.first + 1];
+        for (std::size_t a = 0; a < ids; ++a) row_[a + 1] += row_[a];
+        entries_.resize(saved.size());
+        std::vector<Index> fill(row_.begin(), row_.end() - 1);
+        for (auto& s : saved) entries_[fill[s.first]++] = s.second;
+    }
+    const History* find(Index a, Index b) const {
+        for (Index k = row_[a]; k < row_[a + 1]; ++k)
+            if (entries_[k].b == b) return &entries_[k];
+        return nullptr;
+    }
+
+private:
+    std::vector<Index> row_;
+    std::vector<History> entries_;
+};
 
 /// Per-contact history arrays of one contact list (vectors empty when friction is off).
 struct HistoryArrays {
@@ -34,10 +53,10 @@ struct HistoryArrays {
     bool carries(std::size_t k) const {
         return damping_force_prev[k] != 0.0 || (!shear.empty() && (shear[k] != Vec3::Zero() || tangential_damping[k] != Vec3::Zero()));
     }
-    History save(std::uint64_t key, std::size_t k, bool flip) const {
+    History save(Index b, std::size_t k, bool flip) const {
         const double sign = flip ? -1.0 : 1.0;
         const bool f = !shear.empty();
-        return {key, f ? Vec3(sign * shear[k]) : Vec3::Zero(), f ? Vec3(sign * tangential_damping[k]) : Vec3::Zero(),
+        return {b, f ? Vec3(sign * shear[k]) : Vec3::Zero(), f ? Vec3(sign * tangential_damping[k]) : Vec3::Zero(),
                 damping_force_prev[k]};
     }
     void resize(std::size_t n, bool friction) {
@@ -45,26 +64,15 @@ struct HistoryArrays {
         shear.resize(friction ? n : 0);
         tangential_damping.resize(friction ? n : 0);
     }
-};
-
-template <class KeyOf>
-void restore(std::vector<History>& saved, std::size_t count, KeyOf&& keyOf, HistoryArrays h) {
-    std::sort(saved.begin(), saved.end(), [](const History& a, const History& b) { return a.key < b.key; });
-    const bool friction = !h.shear.empty();
-    tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
-        bool flip = false;
-        const std::uint64_t key = keyOf(k, flip);
-        auto it = std::lower_bound(saved.begin(), saved.end(), key,
-                                   [](const History& hist, std::uint64_t v) { return hist.key < v; });
-        const bool found = it != saved.end() && it->key == key;
+    /// Fills contact k from a saved history (or clears it), flipping vectors to the other view.
+    void load(std::size_t k, const History* h, bool flip) {
         const double sign = flip ? -1.0 : 1.0;
-        h.damping_force_prev[k] = found ? it->damping_force_prev : 0.0;
-        if (friction) {
-            h.shear[k] = found ? Vec3(sign * it->shear) : Vec3::Zero();
-            h.tangential_damping[k] = found ? Vec3(sign * it->tangential_damping) : Vec3::Zero();
-        }
-    });
-}
+        damping_force_prev[k] = h ? h->damping_force_prev : 0.0;
+        if (shear.empty()) return;
+        shear[k] = h ? Vec3(sign * h->shear) : Vec3::Zero();
+        tangential_damping[k] = h ? Vec3(sign * h->tangential_damping) : Vec3::Zero();
+    }
+};
 
 }  // namespace
 
@@ -78,19 +86,20 @@ void BroadPhase::rebuild(Scene& scene) {
     const bool friction = p.rotating();
     const std::size_t n = p.size();
 
-    // 1. Save the history of contacts that carry some.
+    // 1. Save the history of contacts that carry some, by stable id.
     HistoryArrays pair_arrays{pc.shear, pc.tangential_damping_prev, pc.damping_force_prev};
     HistoryArrays wall_arrays{wc.shear, wc.tangential_damping_prev, wc.damping_force_prev};
-    std::vector<History> pair_hist, wall_hist;
+    std::vector<std::pair<Index, History>> pair_saved, wall_saved;
     for (std::size_t i = 0; i + 1 < pc.row.size(); ++i)
         for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
             if (!pair_arrays.carries(k)) continue;
             const Index a = p.id[i], b = p.id[pc.other[k]];
-            pair_hist.push_back(pair_arrays.save(a < b ? pairKey(a, b) : pairKey(b, a), k, a > b));
+            pair_saved.emplace_back(std::min(a, b), pair_arrays.save(std::max(a, b), k, a > b));
         }
     for (std::size_t i = 0; i + 1 < wc.row.size(); ++i)
         for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k)
-            if (wall_arrays.carries(k)) wall_hist.push_back(wall_arrays.save(pairKey(p.id[i], wc.primitive[k]), k, false));
+            if (wall_arrays.carries(k)) wall_saved.emplace_back(p.id[i], wall_arrays.save(wc.primitive[k], k, false));
+    const HistoryStore pair_hist(n, std::move(pair_saved)), wall_hist(n, std::move(wall_saved));
 
     // 2. Re-sort particles by cell for locality, bin them, sweep for pairs.
     const std::vector<Index> order = grid_.cellOrder(p.x, p.id);
@@ -98,24 +107,18 @@ void BroadPhase::rebuild(Scene& scene) {
     grid_.build(p.x);
     grid_.findPairs(p.x, p.r, skin_, pc.row, pc.other);
     const std::size_t np = pc.size();
-    pc.force.assign(np, Vec3::Zero());
+    pc.result.assign(np, PairForce{});
     pair_arrays.resize(np, friction);
-    pc.torque_arm.assign(friction ? np : 0, Vec3::Zero());
     if (scene.contact_table.anyRollingFriction() && friction) pc.rolling.assign(np, Vec3::Zero());
     else pc.rolling.clear();
 
-    // Owner of each pair, needed for the incoming CSR and the history keys.
-    std::vector<Index> owner(np);
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
-        for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) owner[k] = static_cast<Index>(i);
+        const Index a = p.id[i];
+        for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
+            const Index b = p.id[pc.other[k]];
+            pair_arrays.load(k, pair_hist.find(std::min(a, b), std::max(a, b)), a > b);
+        }
     });
-    restore(pair_hist, np,
-            [&](std::size_t k, bool& flip) {
-                const Index a = p.id[owner[k]], b = p.id[pc.other[k]];
-                flip = a > b;
-                return a < b ? pairKey(a, b) : pairKey(b, a);
-            },
-            pair_arrays);
 
     // 3. Incoming CSR: for particle j, the pairs where it is `other`, ascending pair index.
     pc.incoming_row.assign(n + 1, 0);
@@ -151,15 +154,9 @@ void BroadPhase::rebuild(Scene& scene) {
     const std::size_t nw = wc.size();
     wc.force.assign(nw, Vec3::Zero());
     wall_arrays.resize(nw, friction);
-    std::vector<Index> wall_owner(nw);
-    for (std::size_t i = 0; i < n; ++i)
-        for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k) wall_owner[k] = static_cast<Index>(i);
-    restore(wall_hist, nw,
-            [&](std::size_t k, bool& flip) {
-                flip = false;
-                return pairKey(p.id[wall_owner[k]], wc.primitive[k]);
-            },
-            wall_arrays);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+        for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k) wall_arrays.load(k, wall_hist.find(p.id[i], wc.primitive[k]), false);
+    });
 
     p.x_build = p.x;
     ++scene.rebuilds;

@@ -9,6 +9,12 @@
 
 namespace rubble {
 
+/// What one particle–particle contact hands to the gather, side by side in one cache line.
+struct PairForce {
+    Vec3 force = Vec3::Zero();       ///< contact force on the owner this step
+    Vec3 torque_arm = Vec3::Zero();  ///< n x F_t: torque on i is -r_i * this, on j is -r_j * this
+};
+
 /// Particle–particle half list: pair k joins owner i (row i) and other[k]; each pair once.
 struct PairContacts {
     std::vector<Index> row;      ///< size N+1: pairs of owner i are [row[i], row[i+1])
@@ -16,8 +22,7 @@ struct PairContacts {
     std::vector<Vec3> shear;     ///< tangential spring, owner's view (friction only)
     std::vector<double> damping_force_prev;  ///< normal dashpot force of the last step (energy)
     std::vector<Vec3> tangential_damping_prev;  ///< tangential dashpot force of the last step (friction only)
-    std::vector<Vec3> force;     ///< contact force on the owner this step
-    std::vector<Vec3> torque_arm;  ///< n x F_t: torque on i is -r_i * this, on j is -r_j * this
+    std::vector<PairForce> result;  ///< this step's force and torque arm
     std::vector<Vec3> rolling;   ///< rolling-resistance moment on the owner (rolling only)
     std::vector<Index> incoming_row;   ///< size N+1: pairs where particle j is `other`
     std::vector<Index> incoming_pair;  ///< pair indices, ascending

@@ -42,6 +42,9 @@ struct Scene {
 
     bool friction() const { return particles.rotating(); }
     double skin() const;
+    /// Adds a wall with its own material: its contact with particle material 0 uses `contact`.
+    Index addWall(const std::string& wall_name, const ContactPairParameters& contact,
+                  const Vec3& velocity = Vec3::Zero());
 };
 
 }  // namespace rubble
