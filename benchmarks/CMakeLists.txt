@@ -6,3 +6,5 @@ foreach(src ${RUBBLE_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE rubble_app rubble_engine rubble_geometry
     benchmark::benchmark TBB::tbb)
 endforeach()
+target_include_directories(study_dt_error PRIVATE ${CMAKE_SOURCE_DIR}/tests/validation)
+target_include_directories(bench_pipeline_overhead PRIVATE ${CMAKE_SOURCE_DIR}/tests/validation)

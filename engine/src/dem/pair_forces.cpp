@@ -36,8 +36,7 @@ PairPassResult pairForces(Scene& scene, bool measure_energy) {
         [&](const tbb::blocked_range<std::size_t>& range, PairPassResult acc) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 const Vec3 xi = p.x[i], vi = p.v[i];
-                const double ri = p.r[i], kri = p.kr[i], inv_mi = p.inv_m[i];
-                const std::uint16_t mi = p.material[i];
+                const double ri = p.r[i];
                 Vec3 wi = Vec3::Zero();
                 if constexpr (Friction) wi = p.w[i];
                 Dissipation diss;
@@ -67,24 +66,19 @@ PairPassResult pairForces(Scene& scene, bool measure_energy) {
                     const Vec3 n = dist2 > 0.0 ? Vec3(d * inv_dist) : Vec3::UnitZ();
                     const double rj = p.r[j];
                     const double delta = reach - dist2 * inv_dist;
-                    const PairLaw& law = table.law(mi, p.material[j]);
-                    // k_n (Eq. 16) and m* k_n share one division: m* k_n = k_n / (1/m_i + 1/m_j).
-                    const double inv_m_sum = inv_mi + p.inv_m[j];
-                    double mk;
-                    if (law.kn_absolute > 0.0) mk = law.kn_absolute / inv_m_sum;
-                    else mk = law.norm_k * kri * p.kr[j] / ((kri + p.kr[j]) * inv_m_sum);
-                    const double kn = mk * inv_m_sum;
-                    const double root_mk = std::sqrt(mk);
+                    const PairConstants& pk = pc.constants[k];
+                    const PairLaw& law = table.law(pk.law);
+                    const double kn = pk.kn;
                     Vec3 vrel = vi - p.v[j];
                     if constexpr (Friction) vrel -= (ri * wi + rj * p.w[j]).cross(n);
                     const double ddot = -vrel.dot(n);
-                    const double fn = normalForce(kn, law.cn_factor * root_mk, delta, ddot, dt, law.clip_tension,
+                    const double fn = normalForce(kn, pk.cn, delta, ddot, dt, law.clip_tension,
                                                   pc.damping_force_prev[k], diss);
                     Vec3 f = fn * n;
                     double kt = 0.0;
                     if constexpr (Friction) {
                         kt = law.shear_k * kn;
-                        const double ct = law.ct_factor * root_mk;
+                        const double ct = pk.ct;
                         const Vec3 vt = vrel + ddot * n;
                         const Vec3 ft = tangentialForce(pc.shear[k], pc.tangential_damping_prev[k], n, vt, kt, ct, law.friction * std::max(fn, 0.0), dt, diss);
                         f += ft;

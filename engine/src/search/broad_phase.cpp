@@ -112,11 +112,18 @@ void BroadPhase::rebuild(Scene& scene) {
     if (scene.contact_table.anyRollingFriction() && friction) pc.rolling.assign(np, Vec3::Zero());
     else pc.rolling.clear();
 
+    pc.constants.resize(np);
+    const ContactTable& table = scene.contact_table;
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
         const Index a = p.id[i];
         for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
-            const Index b = p.id[pc.other[k]];
+            const Index j = pc.other[k], b = p.id[j];
             pair_arrays.load(k, pair_hist.find(std::min(a, b), std::max(a, b)), a > b);
+            const std::uint32_t law_index = table.lawIndex(p.material[i], p.material[j]);
+            const PairLaw& law = table.law(law_index);
+            const double kn = law.kn_absolute > 0.0 ? law.kn_absolute : law.norm_k * p.kr[i] * p.kr[j] / (p.kr[i] + p.kr[j]);
+            const double root_mk = std::sqrt(kn / (p.inv_m[i] + p.inv_m[j]));
+            pc.constants[k] = {kn, law.cn_factor * root_mk, law.ct_factor * root_mk, law_index};
         }
     });
 

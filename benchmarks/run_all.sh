@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# `make bench`: every microbenchmark and study, then the peer comparison (LIGGGHTS, YADE), with the
+# machine's description; results go to results/bench/.
+set -euo pipefail
+build=${1:-build}
+out=results/bench
+mkdir -p "$out"
+{ echo "# rubble benchmarks, $(date -u +%F)"; lscpu | grep -E "Model name|^CPU\(s\)"; } > "$out/machine.txt"
+"$build/bin/bench_broadphase" --benchmark_out="$out/broadphase.json" --benchmark_out_format=json | tee "$out/broadphase.txt"
+"$build/bin/bench_pipeline_overhead" --benchmark_out="$out/pipeline_overhead.json" --benchmark_out_format=json | tee "$out/pipeline_overhead.txt"
+"$build/bin/study_dt_error" | tee "$out/dt_error.md"
+python3 benchmarks/peers/run_peers.py --rubble "$build/bin/rubble" --out "$out/peers.md" ${PEERS_ARGS:-}
