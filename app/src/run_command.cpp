@@ -201,7 +201,7 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
                    {"total", e.total()},
                    {"initial_total", scene.energy.initial.total()},
                    {"balance_error", scene.energy.balanceError()},
-                   {"max_balance_error", scene.energy.max_balance_error}};
+                   {"max_balance_error", scene.energy.maxBalanceError()}};
     j["stable"] = outcome.stable;
     if (!outcome.stable) j["instability"] = outcome.reason;
     j["max_overlap_ratio"] = outcome.max_overlap_ratio;

@@ -12,10 +12,9 @@ double EnergyLedger::record(const EnergySnapshot& s) {
         initial = s;
         has_initial = true;
     }
-    scale = std::max({scale, s.inPlay(), std::abs(s.potential_gravity - initial.potential_gravity)});
-    const double err = balanceError();
-    max_balance_error = std::max(max_balance_error, err);
-    return err;
+    scale = std::max({scale, s.inPlay(), std::abs(s.wall_work), std::abs(s.potential_gravity - initial.potential_gravity)});
+    max_imbalance = std::max(max_imbalance, std::abs(s.total() - initial.total()));
+    return balanceError();
 }
 
 double EnergyLedger::balanceError() const {

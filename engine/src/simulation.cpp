@@ -133,7 +133,9 @@ OutputFrame Simulation::measureFrame(const StepState& state) {
     e.potential_gravity = state.particles.potential;
     e.elastic = state.pairs.elastic + state.particles.elastic_walls;
     dem::sumDissipation(scene_.particles, e);
-    e.wall_work = scene_.energy.wall_work;
+    // Leapfrog's exact wall work up to t_n is the trapezoid sum of F V dt: the running sum less half
+    // of this step's term (which belongs to the interval after t_n).
+    e.wall_work = scene_.energy.wall_work - 0.5 * state.particles.wall_work;
     f.balance_error = scene_.energy.record(e);
     f.walls = dem::wallForces(scene_);
     return f;

@@ -34,7 +34,7 @@ TEST(EnergyLedger, DampedGasBalancesDissipation) {
     NullSink sink;
     ASSERT_TRUE(sim.run(sink).stable);
     EXPECT_GT(s.energy.current.dissipated_normal, 0.2 * s.energy.initial.kinetic());  // real dissipation
-    EXPECT_LT(s.energy.max_balance_error, 1e-3);
+    EXPECT_LT(s.energy.maxBalanceError(), 1e-3);
 }
 
 TEST(EnergyLedger, FrictionalDampedGasBalancesDissipation) {
@@ -45,7 +45,7 @@ TEST(EnergyLedger, FrictionalDampedGasBalancesDissipation) {
     ASSERT_TRUE(sim.run(sink).stable);
     EXPECT_GT(s.energy.current.dissipated_friction, 0.0);
     EXPECT_GT(s.energy.current.dissipated_tangential, 0.0);
-    EXPECT_LT(s.energy.max_balance_error, 1e-3);
+    EXPECT_LT(s.energy.maxBalanceError(), 1e-3);
 }
 
 TEST(Determinism, PackingIsBitwiseEqualOnOneAndTwoThreads) {

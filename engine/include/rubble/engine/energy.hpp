@@ -31,12 +31,14 @@ struct EnergyLedger {
     EnergySnapshot current;
     bool has_initial = false;
     double wall_work = 0.0;      ///< running sum, every step
-    double scale = 0.0;          ///< largest energy in play seen so far
-    double max_balance_error = 0.0;
+    double scale = 0.0;          ///< largest energy in play (or put in by walls) seen so far
+    double max_imbalance = 0.0;  ///< largest |E - E0| seen so far, J
 
     /// Records a snapshot; returns the relative balance error |E - E0| / scale.
     double record(const EnergySnapshot& s);
     double balanceError() const;
+    /// Largest imbalance of the run relative to the energy in play over the run.
+    double maxBalanceError() const { return scale > 0.0 ? max_imbalance / scale : 0.0; }
 };
 
 }  // namespace rubble
