@@ -7,7 +7,7 @@ function(rubble_test_suite name dir labels)
     add_executable(${name} ${srcs})
     target_link_libraries(${name} PRIVATE rubble_app rubble_engine rubble_geometry
       GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb ${HDF5_C_LIBRARIES})
-    target_include_directories(${name} PRIVATE ${HDF5_INCLUDE_DIRS})
+    target_include_directories(${name} PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
       RUBBLE_BINARY="$<TARGET_FILE:rubble>" RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,8 @@
 // --help, exit codes (0 ok, 2 bad input with one stderr line naming file/key/value, 3 unstable),
 // the run directory (summary.json keys, HDF5/XDMF, resolved scene.toml, no *.tmp left),
 // --quiet, --explain, and bitwise-repeatable state digests across runs and thread counts.
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
@@ -17,6 +19,10 @@
 #include <string>
 #include <vector>
 
+using rubble::test::freshFolder;
+using rubble::test::readText;
+using rubble::test::writeFile;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,22 +31,6 @@ const std::string kBinary = RUBBLE_BINARY;
 const std::string kPacking = std::string(RUBBLE_SOURCE_DIR) + "/scenes/packing.toml";
 /// The tiny packing run of every successful case (well under a second).
 const std::string kTiny = "--set particles.count=200 --set simulation.end_time=0.01";
-
-fs::path freshFolder() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path folder =
-        fs::temp_directory_path() / ("rubble_test_cli_" + std::string(info->test_suite_name()) + "_" + info->name());
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
-
-std::string readText(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 

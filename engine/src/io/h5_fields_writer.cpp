@@ -3,7 +3,7 @@
 
 #include "rubble/engine/io/atomic_file.hpp"
 
-#include <hdf5.h>
+#include "h5_handle.hpp"
 
 #include <array>
 #include <cstdio>
@@ -18,29 +18,6 @@ namespace {
 
 static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double),
               "positions are written as contiguous n x 3 doubles");
-
-/// Owns one HDF5 identifier and releases it with the matching H5*close function.
-class H5Id {
-public:
-    H5Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-    H5Id(const H5Id&) = delete;
-    H5Id& operator=(const H5Id&) = delete;
-    ~H5Id() {
-        if (id_ >= 0) close_(id_);
-    }
-    hid_t get() const { return id_; }
-    hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
-
-private:
-    hid_t id_;
-    herr_t (*close_)(hid_t);
-};
-
-template <class Status>
-Status require(Status status, const std::filesystem::path& file, const std::string& what) {
-    if (status < 0) throw std::runtime_error("HDF5 error in '" + file.string() + "': " + what);
-    return status;
-}
 
 std::string snapshotName(std::size_t index) {
     std::array<char, 32> name{};

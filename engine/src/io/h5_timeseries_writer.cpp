@@ -3,7 +3,7 @@
 
 #include "rubble/engine/io/atomic_file.hpp"
 
-#include <hdf5.h>
+#include "h5_handle.hpp"
 
 #include <stdexcept>
 #include <utility>
@@ -13,29 +13,6 @@ namespace {
 
 /// Rows buffered before a write, and the chunk length of every dataset.
 constexpr hsize_t kRowsPerBlock = 512;
-
-/// Owns one HDF5 identifier and releases it with the matching H5*close function.
-class H5Id {
-public:
-    H5Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-    H5Id(H5Id&& other) noexcept : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
-    H5Id& operator=(H5Id&&) = delete;
-    ~H5Id() {
-        if (id_ >= 0) close_(id_);
-    }
-    hid_t get() const { return id_; }
-    hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
-
-private:
-    hid_t id_;
-    herr_t (*close_)(hid_t);
-};
-
-template <class Status>
-Status require(Status status, const std::filesystem::path& file, const std::string& what) {
-    if (status < 0) throw std::runtime_error("HDF5 error in '" + file.string() + "': " + what);
-    return status;
-}
 
 }  // namespace
 

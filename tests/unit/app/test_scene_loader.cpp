@@ -5,6 +5,8 @@
 #include "rubble/app/scene_loader.hpp"
 #include "rubble/geometry/box_packing.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +16,10 @@
 #include <string>
 #include <vector>
 
+using rubble::test::freshFolder;
+using rubble::test::readText;
+using rubble::test::writeFile;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -22,22 +28,6 @@ using rubble::app::applyOverride;
 using rubble::app::loadScene;
 using rubble::app::LoadedScene;
 using rubble::app::SceneError;
-
-/// A fresh, empty folder per test under the system temporary directory.
-fs::path freshFolder() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path folder =
-        fs::temp_directory_path() / ("rubble_test_scene_" + std::string(info->test_suite_name()) + "_" + info->name());
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
-
-fs::path writeFile(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    return path;
-}
 
 /// The SceneError message of loading `path` with `overrides`; fails the test when it loads.
 std::string loadError(const fs::path& path, const std::vector<std::string>& overrides = {}) {

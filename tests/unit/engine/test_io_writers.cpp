@@ -3,6 +3,8 @@
 #include "rubble/engine/io/fields_writer.hpp"
 #include "rubble/engine/io/timeseries_writer.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #if __has_include(<hdf5.h>)
@@ -18,24 +20,13 @@
 #include <string>
 #include <vector>
 
+using rubble::test::freshFolder;
+using rubble::test::readText;
+using rubble::test::writeFile;
+
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A fresh, empty folder per test under the system temporary directory.
-fs::path freshFolder(const std::string& name) {
-    const fs::path folder = fs::temp_directory_path() / ("rubble_test_io_" + name);
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
-
-std::string readText(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 std::size_t countOf(const std::string& text, const std::string& needle) {
     std::size_t count = 0;
@@ -66,7 +57,7 @@ double seriesValue(int series, int row) { return series * 1.0e4 + row * 0.25 - 1
 }  // namespace
 
 TEST(TimeseriesWriter, NestedSeriesReadBackExactlyAfterClose) {
-    const fs::path path = freshFolder("timeseries") / "timeseries.h5";
+    const fs::path path = freshFolder("rubble_test_io") / "timeseries.h5";
     const std::vector<std::string> names{"time", "energy/kinetic", "walls/floor/force_normal"};
     constexpr int kRows = 1000;
     {
@@ -94,7 +85,7 @@ TEST(TimeseriesWriter, NestedSeriesReadBackExactlyAfterClose) {
 }
 
 TEST(TimeseriesWriter, DestructorClosesAndRenames) {
-    const fs::path path = freshFolder("timeseries_destructor") / "timeseries.h5";
+    const fs::path path = freshFolder("rubble_test_io") / "timeseries.h5";
     {
         rubble::io::TimeseriesWriter writer(path, {"a"});
         writer.append(std::array{1.0});
@@ -104,14 +95,14 @@ TEST(TimeseriesWriter, DestructorClosesAndRenames) {
 }
 
 TEST(TimeseriesWriter, WrongRowLengthThrows) {
-    rubble::io::TimeseriesWriter writer(freshFolder("timeseries_row") / "timeseries.h5", {"a", "b"});
+    rubble::io::TimeseriesWriter writer(freshFolder("rubble_test_io") / "timeseries.h5", {"a", "b"});
     EXPECT_THROW(writer.append(std::array{1.0}), std::invalid_argument);
     EXPECT_THROW(writer.append(std::array{1.0, 2.0, 3.0}), std::invalid_argument);
     EXPECT_EQ(writer.rows(), 0u);
 }
 
 TEST(TimeseriesWriter, UncreatableFileThrowsNamingIt) {
-    const fs::path path = freshFolder("timeseries_missing") / "no_such_folder" / "timeseries.h5";
+    const fs::path path = freshFolder("rubble_test_io") / "no_such_folder" / "timeseries.h5";
     try {
         rubble::io::TimeseriesWriter writer(path, {"a"});
         FAIL() << "expected std::runtime_error";
@@ -121,7 +112,7 @@ TEST(TimeseriesWriter, UncreatableFileThrowsNamingIt) {
 }
 
 TEST(FieldsWriter, SnapshotsReadBackAndXdmfIndexesThem) {
-    const fs::path folder = freshFolder("fields");
+    const fs::path folder = freshFolder("rubble_test_io");
     const fs::path h5 = folder / "fields.h5", xdmf = folder / "fields.xdmf";
     constexpr int kSnapshots = 3, kParticles = 5;
     const auto position = [](int s, int p) { return Eigen::Vector3d(p, s, 0.5 * p - s); };
@@ -193,7 +184,7 @@ TEST(FieldsWriter, SnapshotsReadBackAndXdmfIndexesThem) {
 }
 
 TEST(FieldsWriter, MismatchedArraysThrow) {
-    const fs::path folder = freshFolder("fields_mismatch");
+    const fs::path folder = freshFolder("rubble_test_io");
     rubble::io::FieldsWriter writer(folder / "fields.h5", folder / "fields.xdmf");
     const std::vector<Eigen::Vector3d> two(2, Eigen::Vector3d::Zero()), three(3, Eigen::Vector3d::Zero());
     const std::vector<double> radius(2, 0.1);
@@ -204,7 +195,7 @@ TEST(FieldsWriter, MismatchedArraysThrow) {
 }
 
 TEST(AtomicFile, ReplacesExistingFileAndLeavesNoTemporary) {
-    const fs::path path = freshFolder("atomic") / "summary.json";
+    const fs::path path = freshFolder("rubble_test_io") / "summary.json";
     rubble::io::writeFileAtomically(path, "old contents that are longer than the new ones");
     rubble::io::writeFileAtomically(path, "{\"stable\": true}\n");
     EXPECT_EQ(readText(path), "{\"stable\": true}\n");
@@ -212,6 +203,6 @@ TEST(AtomicFile, ReplacesExistingFileAndLeavesNoTemporary) {
 }
 
 TEST(AtomicFile, UnwritableFolderThrows) {
-    const fs::path path = freshFolder("atomic_missing") / "no_such_folder" / "scene.toml";
+    const fs::path path = freshFolder("rubble_test_io") / "no_such_folder" / "scene.toml";
     EXPECT_THROW(rubble::io::writeFileAtomically(path, "x"), std::runtime_error);
 }
