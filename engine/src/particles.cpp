@@ -19,10 +19,6 @@ void Particles::add(const Vec3& position, const Vec3& velocity, double radius, d
     kr.push_back(bulk_modulus * radius);
     material.push_back(material_id);
     id.push_back(static_cast<Index>(id.size()));
-    dissipated_normal.push_back(0.0);
-    dissipated_tangential.push_back(0.0);
-    dissipated_friction.push_back(0.0);
-    dissipated_rolling.push_back(0.0);
 }
 
 void Particles::enableRotation(bool on) {
@@ -52,10 +48,6 @@ void Particles::permute(std::span<const Index> order) {
     permuteArray(inv_m, order, d);
     permuteArray(inv_inertia, order, d);
     permuteArray(kr, order, d);
-    permuteArray(dissipated_normal, order, d);
-    permuteArray(dissipated_tangential, order, d);
-    permuteArray(dissipated_friction, order, d);
-    permuteArray(dissipated_rolling, order, d);
     std::vector<std::uint16_t> u16;
     permuteArray(material, order, u16);
     std::vector<Index> ids;

@@ -14,6 +14,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+void addDissipation(EnergyLedger& ledger, const dem::Dissipation& d) {
+    ledger.dissipated_normal += d.normal;
+    ledger.dissipated_tangential += d.tangential;
+    ledger.dissipated_friction += d.friction;
+    ledger.dissipated_rolling += d.rolling;
+}
+
 class BroadPhaseEngine final : public Engine {
 public:
     explicit BroadPhaseEngine(Scene& scene) : bp_(scene) { bp_.rebuild(scene); }
@@ -39,6 +46,7 @@ public:
     }
     void step(Scene& scene, StepState& state) override {
         state.pairs = dem::pairForces<Friction, Rolling>(scene, state.measure_energy);
+        addDissipation(scene.energy, state.pairs.dissipated);
     }
 };
 
@@ -54,6 +62,7 @@ public:
         state.particles = dem::wallsGatherIntegrate<Friction, Rolling>(scene, state.measure_energy);
         state.max_displacement_squared = state.particles.max_displacement_squared;
         scene.energy.wall_work += state.particles.wall_work;
+        addDissipation(scene.energy, state.particles.dissipated);
     }
 
 private:
@@ -132,7 +141,10 @@ OutputFrame Simulation::measureFrame(const StepState& state) {
     e.kinetic_rotation = state.particles.kinetic_rotation;
     e.potential_gravity = state.particles.potential;
     e.elastic = state.pairs.elastic + state.particles.elastic_walls;
-    dem::sumDissipation(scene_.particles, e);
+    e.dissipated_normal = scene_.energy.dissipated_normal;
+    e.dissipated_tangential = scene_.energy.dissipated_tangential;
+    e.dissipated_friction = scene_.energy.dissipated_friction;
+    e.dissipated_rolling = scene_.energy.dissipated_rolling;
     // Leapfrog's exact wall work up to t_n is the trapezoid sum of F V dt: the running sum less half
     // of this step's term (which belongs to the interval after t_n).
     e.wall_work = scene_.energy.wall_work - 0.5 * state.particles.wall_work;

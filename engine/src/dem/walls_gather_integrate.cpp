@@ -33,6 +33,7 @@ ParticlePassResult join(ParticlePassResult a, const ParticlePassResult& b) {
     a.kinetic_rotation += b.kinetic_rotation;
     a.potential += b.potential;
     a.elastic_walls += b.elastic_walls;
+    a.dissipated += b.dissipated;
     return a;
 }
 }  // namespace
@@ -60,7 +61,7 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
 
                 // Wall contacts; on a triangle surface a contact that repeats the normal of an
                 // earlier one of the same wall (shared edge or vertex, coplanar split) is skipped.
-                Dissipation diss;
+                Dissipation& diss = acc.dissipated;
                 Vec3 seen_normal[kMaxSurfaceNormals];
                 Index seen_wall[kMaxSurfaceNormals];
                 int seen = 0;
@@ -148,11 +149,7 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
                     const Vec3 w_new = wi + (t * p.inv_inertia[i]) * dt;
                     if (measure_energy) acc.kinetic_rotation += 0.5 / p.inv_inertia[i] * wi.dot(w_new);
                     p.w[i] = w_new;
-                    p.dissipated_tangential[i] += diss.tangential;
-                    p.dissipated_friction[i] += diss.friction;
                 }
-                if constexpr (Rolling) p.dissipated_rolling[i] += diss.rolling;
-                p.dissipated_normal[i] += diss.normal;
 
                 const double disp2 = (x_new - p.x_build[i]).squaredNorm();
                 if (!(disp2 < kInfinity)) {  // NaN or infinity
@@ -170,15 +167,6 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
 template ParticlePassResult wallsGatherIntegrate<false, false>(Scene&, bool);
 template ParticlePassResult wallsGatherIntegrate<true, false>(Scene&, bool);
 template ParticlePassResult wallsGatherIntegrate<true, true>(Scene&, bool);
-
-void sumDissipation(const Particles& p, EnergySnapshot& s) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        s.dissipated_normal += p.dissipated_normal[i];
-        s.dissipated_tangential += p.dissipated_tangential[i];
-        s.dissipated_friction += p.dissipated_friction[i];
-        s.dissipated_rolling += p.dissipated_rolling[i];
-    }
-}
 
 std::vector<WallForce> wallForces(const Scene& scene) {
     std::vector<WallForce> out(scene.walls.size());

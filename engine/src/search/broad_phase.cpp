@@ -112,12 +112,14 @@ void BroadPhase::rebuild(Scene& scene) {
     if (scene.contact_table.anyRollingFriction() && friction) pc.rolling.assign(np, Vec3::Zero());
     else pc.rolling.clear();
 
+    pc.owner.resize(np);
     pc.constants.resize(np);
     const ContactTable& table = scene.contact_table;
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
         const Index a = p.id[i];
         for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
             const Index j = pc.other[k], b = p.id[j];
+            pc.owner[k] = static_cast<Index>(i);
             pair_arrays.load(k, pair_hist.find(std::min(a, b), std::max(a, b)), a > b);
             const std::uint32_t law_index = table.lawIndex(p.material[i], p.material[j]);
             const PairLaw& law = table.law(law_index);

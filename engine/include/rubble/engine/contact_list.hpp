@@ -25,6 +25,7 @@ struct PairConstants {
 /// Particle–particle half list: pair k joins owner i (row i) and other[k]; each pair once.
 struct PairContacts {
     std::vector<Index> row;      ///< size N+1: pairs of owner i are [row[i], row[i+1])
+    std::vector<Index> owner;    ///< owner slot of each pair (the flat force loop reads it)
     std::vector<Index> other;    ///< other particle's slot
     std::vector<PairConstants> constants;
     std::vector<Vec3> shear;     ///< tangential spring, owner's view (friction only)

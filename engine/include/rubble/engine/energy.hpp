@@ -31,6 +31,9 @@ struct EnergyLedger {
     EnergySnapshot current;
     bool has_initial = false;
     double wall_work = 0.0;      ///< running sum, every step
+    /// Running sums of the dissipation of every contact, every step (fixed-block sums: the same
+    /// for any thread count).
+    double dissipated_normal = 0.0, dissipated_tangential = 0.0, dissipated_friction = 0.0, dissipated_rolling = 0.0;
     double scale = 0.0;          ///< largest energy in play (or put in by walls) seen so far
     double max_imbalance = 0.0;  ///< largest |E - E0| seen so far, J
 

@@ -21,8 +21,6 @@ struct Particles {
     std::vector<double> kr;       ///< bulk modulus * radius, what the DES stiffness rule mixes
     std::vector<std::uint16_t> material;
     std::vector<Index> id;        ///< stable identifier, 0..N-1 at creation
-    /// Energy dissipated by the contacts this particle owns, per mechanism (EnergyLedger sums them).
-    std::vector<double> dissipated_normal, dissipated_tangential, dissipated_friction, dissipated_rolling;
 
     std::size_t size() const { return x.size(); }
     bool rotating() const { return !w.empty(); }

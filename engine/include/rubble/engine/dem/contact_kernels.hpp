@@ -14,6 +14,13 @@ namespace rubble::dem {
 /// Energy dissipated by one contact in one step, per mechanism.
 struct Dissipation {
     double normal = 0.0, tangential = 0.0, friction = 0.0, rolling = 0.0;
+    Dissipation& operator+=(const Dissipation& o) {
+        normal += o.normal;
+        tangential += o.tangential;
+        friction += o.friction;
+        rolling += o.rolling;
+        return *this;
+    }
 };
 
 /// Normal force for overlap delta and overlap rate ddot (>= 0 when clip_tension). damping_force_prev

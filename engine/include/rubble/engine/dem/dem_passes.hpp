@@ -4,6 +4,7 @@
 // over the contact law's optional terms, so a scene without friction or rolling pays for neither.
 #pragma once
 
+#include "rubble/engine/dem/contact_kernels.hpp"
 #include "rubble/engine/scene.hpp"
 
 namespace rubble::dem {
@@ -13,6 +14,7 @@ struct PairPassResult {
     double max_overlap_ratio = 0.0;
     Index worst_a = 0, worst_b = 0;  ///< stable ids of the worst pair
     double elastic = 0.0;
+    Dissipation dissipated;          ///< by the pair contacts in this step
 };
 
 /// What pass 2 saw: Verlet trigger, non-finite state, walls' work and, on energy steps, the rest of
@@ -25,6 +27,7 @@ struct ParticlePassResult {
     Index worst_wall_particle = 0;
     double wall_work = 0.0;
     double kinetic_translation = 0.0, kinetic_rotation = 0.0, potential = 0.0, elastic_walls = 0.0;
+    Dissipation dissipated;  ///< by the wall contacts in this step
 };
 
 template <bool Friction, bool Rolling>
@@ -32,9 +35,6 @@ PairPassResult pairForces(Scene& scene, bool measure_energy);
 
 template <bool Friction, bool Rolling>
 ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy);
-
-/// Sums the particles' dissipation accumulators (deterministic order).
-void sumDissipation(const Particles& p, EnergySnapshot& s);
 
 /// Force on each wall from the current wall contacts (recomputes normals; output steps only).
 std::vector<WallForce> wallForces(const Scene& scene);
