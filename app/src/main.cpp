@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
         std::cerr << "rubble: " << e.what() << "\n";
         return 2;
     } catch (const rubble::SceneRefused& e) {
-        std::cerr << "rubble: " << scene_path << ": " << e.key << ": " << e.what() << "\n";
+        std::cerr << "rubble: " << scene_path << ": " << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {
         std::cerr << "rubble: error: " << e.what() << "\n";

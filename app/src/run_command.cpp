@@ -154,8 +154,8 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
     Scene& scene = loaded.scene;
     Simulation sim(scene);
     if (options.explain) {
-        std::cout << "scene " << scene.name << ": " << scene.particles.size() << " particles, " << scene.walls.size()
-                  << " walls\npipeline:\n";
+        std::cout << "scene " << scene.name << ": particles " << scene.particles.size() << ", walls " << scene.walls.size()
+                  << "\npipeline:\n";
         for (const auto& e : sim.describePipeline()) std::cout << "  " << e << "\n";
         std::cout << "critical step " << sim.critical().dt << " s (" << sim.critical().limiting << ")\ndt " << scene.dt
                   << " s, " << std::ceil(scene.settings.end_time / scene.dt - 1e-9) << " steps\n";

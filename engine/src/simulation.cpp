@@ -92,7 +92,7 @@ std::string fmtDouble(double v) {
 
 Simulation::Simulation(Scene& scene) : scene_(scene) {
     SimulationSettings& set = scene.settings;
-    if (scene.particles.size() == 0) throw SceneRefused("particles.count", "the scene has no particles");
+    if (scene.particles.size() == 0) throw SceneRefused("particles.count", "particles: the scene has no particles");
     critical_ = criticalStep(scene);
     if (set.dt_fixed > 0.0) {
         if (set.dt_fixed > critical_.dt)
@@ -104,11 +104,11 @@ Simulation::Simulation(Scene& scene) : scene_(scene) {
         scene.dt = set.dt_safety * critical_.dt;
     }
     if (!std::isfinite(scene.dt) || !(scene.dt > 0.0))
-        throw SceneRefused("simulation.dt", "no finite time step can be derived: " + critical_.limiting);
+        throw SceneRefused("simulation.dt", "simulation.dt: no finite time step can be derived: " + critical_.limiting);
     const double impact = predictedImpactOverlapRatio(scene);
     if (impact > set.max_overlap_ratio)
         throw SceneRefused("particles.velocity",
-                           "the fastest particle would overlap its contact by about " + fmtDouble(100.0 * impact) +
+                           "particles.velocity: the fastest particle would overlap its contact by about " + fmtDouble(100.0 * impact) +
                                " % of its radius on impact (limit simulation.max_overlap_ratio = " +
                                fmtDouble(100.0 * set.max_overlap_ratio) +
                                " %): the contact cannot stop it; stiffen the contact (contact.norm_k / kn) or lower the speed");

@@ -14,24 +14,23 @@ double largestDiameter(const Particles& p) {
     return p.size() ? 2.0 * *std::max_element(p.r.begin(), p.r.end()) : 1.0;
 }
 
-/// History of one contact, filed under the stable id `a` of its first body; vectors are in the
-/// view of body a, `b` is the other body's id (or a wall primitive's index).
+/// History of one contact between body a (a stable particle id) and body b (another particle's id
+/// or a wall primitive's index); vectors are in the view of body a.
 struct History {
-    Index b;
+    Index a, b;
     Vec3 shear;
     Vec3 tangential_damping;
     double damping_force_prev;
 };
 
-/// Saved histories as a CSR by first id: a lookup scans the few contacts of one body.
+/// Saved histories sorted in place by first id, with a CSR row over ids: a lookup scans the few
+/// contacts of one body, and nothing is copied twice.
 class HistoryStore {
 public:
-    HistoryStore(std::size_t ids, std::vector<std::pair<Index, History>>&& saved) : row_(ids + 1, 0) {
-        for (const auto& s : saved) ++row_[s.first + 1];
+    HistoryStore(std::size_t ids, std::vector<History>&& saved) : row_(ids + 1, 0), entries_(std::move(saved)) {
+        std::sort(entries_.begin(), entries_.end(), [](const History& x, const History& y) { return x.a < y.a; });
+        for (const History& h : entries_) ++row_[h.a + 1];
         for (std::size_t a = 0; a < ids; ++a) row_[a + 1] += row_[a];
-        entries_.resize(saved.size());
-        std::vector<Index> fill(row_.begin(), row_.end() - 1);
-        for (auto& s : saved) entries_[fill[s.first]++] = s.second;
     }
     const History* find(Index a, Index b) const {
         for (Index k = row_[a]; k < row_[a + 1]; ++k)
@@ -53,10 +52,10 @@ struct HistoryArrays {
     bool carries(std::size_t k) const {
         return damping_force_prev[k] != 0.0 || (!shear.empty() && (shear[k] != Vec3::Zero() || tangential_damping[k] != Vec3::Zero()));
     }
-    History save(Index b, std::size_t k, bool flip) const {
+    History save(Index a, Index b, std::size_t k, bool flip) const {
         const double sign = flip ? -1.0 : 1.0;
         const bool f = !shear.empty();
-        return {b, f ? Vec3(sign * shear[k]) : Vec3::Zero(), f ? Vec3(sign * tangential_damping[k]) : Vec3::Zero(),
+        return {a, b, f ? Vec3(sign * shear[k]) : Vec3::Zero(), f ? Vec3(sign * tangential_damping[k]) : Vec3::Zero(),
                 damping_force_prev[k]};
     }
     void resize(std::size_t n, bool friction) {
@@ -89,16 +88,22 @@ void BroadPhase::rebuild(Scene& scene) {
     // 1. Save the history of contacts that carry some, by stable id.
     HistoryArrays pair_arrays{pc.shear, pc.tangential_damping_prev, pc.damping_force_prev};
     HistoryArrays wall_arrays{wc.shear, wc.tangential_damping_prev, wc.damping_force_prev};
-    std::vector<std::pair<Index, History>> pair_saved, wall_saved;
+    std::vector<History> pair_saved, wall_saved;
+    std::size_t carrying = 0;  // exact reservations: the saved copy is the rebuild's largest transient
+    for (std::size_t k = 0; k < pc.size(); ++k) carrying += pair_arrays.carries(k);
+    pair_saved.reserve(carrying);
+    carrying = 0;
+    for (std::size_t k = 0; k < wc.size(); ++k) carrying += wall_arrays.carries(k);
+    wall_saved.reserve(carrying);
     for (std::size_t i = 0; i + 1 < pc.row.size(); ++i)
         for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
             if (!pair_arrays.carries(k)) continue;
             const Index a = p.id[i], b = p.id[pc.other[k]];
-            pair_saved.emplace_back(std::min(a, b), pair_arrays.save(std::max(a, b), k, a > b));
+            pair_saved.push_back(pair_arrays.save(std::min(a, b), std::max(a, b), k, a > b));
         }
     for (std::size_t i = 0; i + 1 < wc.row.size(); ++i)
         for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k)
-            if (wall_arrays.carries(k)) wall_saved.emplace_back(p.id[i], wall_arrays.save(wc.primitive[k], k, false));
+            if (wall_arrays.carries(k)) wall_saved.push_back(wall_arrays.save(p.id[i], wc.primitive[k], k, false));
     const HistoryStore pair_hist(n, std::move(pair_saved)), wall_hist(n, std::move(wall_saved));
 
     // 2. Re-sort particles by cell for locality, bin them, sweep for pairs.
@@ -113,19 +118,12 @@ void BroadPhase::rebuild(Scene& scene) {
     else pc.rolling.clear();
 
     pc.owner.resize(np);
-    pc.constants.resize(np);
-    const ContactTable& table = scene.contact_table;
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
         const Index a = p.id[i];
         for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
             const Index j = pc.other[k], b = p.id[j];
             pc.owner[k] = static_cast<Index>(i);
             pair_arrays.load(k, pair_hist.find(std::min(a, b), std::max(a, b)), a > b);
-            const std::uint32_t law_index = table.lawIndex(p.material[i], p.material[j]);
-            const PairLaw& law = table.law(law_index);
-            const double kn = law.kn_absolute > 0.0 ? law.kn_absolute : law.norm_k * p.kr[i] * p.kr[j] / (p.kr[i] + p.kr[j]);
-            const double root_mk = std::sqrt(kn / (p.inv_m[i] + p.inv_m[j]));
-            pc.constants[k] = {kn, law.cn_factor * root_mk, law.ct_factor * root_mk, law_index};
         }
     });
 

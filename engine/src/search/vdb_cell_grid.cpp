@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -107,16 +108,25 @@ void CellGrid::findPairs(std::span<const Vec3> x, std::span<const double> r, dou
                 if ((x[i] - x[j]).squaredNorm() < reach * reach) out.push_back(static_cast<Index>(j));
             }
         };
+        // Particles of one voxel are consecutive: its neighbour ranges are probed once per voxel.
+        openvdb::Coord voxel(std::numeric_limits<openvdb::Int32>::max());
+        std::size_t own_end = 0, ranges = 0;
+        std::array<std::pair<std::size_t, std::size_t>, kForward.size()> range;
         for (std::size_t i = lo; i < hi; ++i) {
             const std::size_t before = out.size();
             const openvdb::Coord c = cellOf(x[i], inv_h);
-            openvdb::Int64 packed;
-            acc.probeValue(c, packed);
-            scan(i, i + 1, static_cast<std::size_t>(packed & 0xffffffff));
-            for (const auto& d : kForward) {
-                if (acc.probeValue(c.offsetBy(d[0], d[1], d[2]), packed))
-                    scan(i, static_cast<std::size_t>(packed >> 32), static_cast<std::size_t>(packed & 0xffffffff));
+            if (c != voxel) {
+                voxel = c;
+                openvdb::Int64 packed = 0;
+                acc.probeValue(c, packed);
+                own_end = static_cast<std::size_t>(packed & 0xffffffff);
+                ranges = 0;
+                for (const auto& d : kForward)
+                    if (acc.probeValue(c.offsetBy(d[0], d[1], d[2]), packed))
+                        range[ranges++] = {static_cast<std::size_t>(packed >> 32), static_cast<std::size_t>(packed & 0xffffffff)};
             }
+            scan(i, i + 1, own_end);
+            for (std::size_t q = 0; q < ranges; ++q) scan(i, range[q].first, range[q].second);
             row[i + 1] = static_cast<Index>(out.size() - before);
         }
     });

@@ -15,19 +15,11 @@ struct PairForce {
     Vec3 torque_arm = Vec3::Zero();  ///< n x F_t: torque on i is -r_i * this, on j is -r_j * this
 };
 
-/// The constants of one particle pair, computed once when the pair enters the list (YADE's
-/// "physics once per contact"): k_n by Eq. 16, dashpots c = factor sqrt(m* k_n) by Eq. 17.
-struct PairConstants {
-    double kn = 0.0, cn = 0.0, ct = 0.0;
-    std::uint32_t law = 0;  ///< index of the material pair's PairLaw
-};
-
 /// Particle–particle half list: pair k joins owner i (row i) and other[k]; each pair once.
 struct PairContacts {
     std::vector<Index> row;      ///< size N+1: pairs of owner i are [row[i], row[i+1])
     std::vector<Index> owner;    ///< owner slot of each pair (the flat force loop reads it)
     std::vector<Index> other;    ///< other particle's slot
-    std::vector<PairConstants> constants;
     std::vector<Vec3> shear;     ///< tangential spring, owner's view (friction only)
     std::vector<double> damping_force_prev;  ///< normal dashpot force of the last step (energy)
     std::vector<Vec3> tangential_damping_prev;  ///< tangential dashpot force of the last step (friction only)

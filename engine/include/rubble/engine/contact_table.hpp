@@ -28,8 +28,6 @@ public:
     std::size_t materials() const { return n_; }
     const ContactPairParameters& operator()(std::uint16_t a, std::uint16_t b) const { return pairs_[a * n_ + b]; }
     const PairLaw& law(std::uint16_t a, std::uint16_t b) const { return laws_[a * n_ + b]; }
-    std::uint32_t lawIndex(std::uint16_t a, std::uint16_t b) const { return static_cast<std::uint32_t>(a * n_ + b); }
-    const PairLaw& law(std::uint32_t index) const { return laws_[index]; }
     void set(std::uint16_t a, std::uint16_t b, const ContactPairParameters& p);
     /// Grows the table to `materials`, new pairs taking `defaults`.
     void resize(std::size_t materials, const ContactPairParameters& defaults);

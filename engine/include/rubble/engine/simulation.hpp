@@ -12,7 +12,8 @@
 
 namespace rubble {
 
-/// A scene that cannot be run as given (bad time step, impossible impact): the message says why.
+/// A scene that cannot be run as given (bad time step, impossible impact): the message starts with
+/// the scene key at fault and says why.
 struct SceneRefused : std::runtime_error {
     std::string key;
     SceneRefused(std::string key_, const std::string& msg) : std::runtime_error(msg), key(std::move(key_)) {}
