@@ -57,7 +57,8 @@ void VdbCellGrid(benchmark::State& state) {
     state.counters["particles/s"] = benchmark::Counter(static_cast<double>(p.x.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-/// Plain reference: dense cell array over the bounding box, counting sort by cell, 27-cell sweep.
+/// Plain reference: dense cell array over the bounding box, counting sort by cell, the same half
+/// stencil (own cell with j > i, 13 forward cells), serial.
 void FlatCellList(benchmark::State& state) {
     const Packing& p = packing(static_cast<std::size_t>(state.range(0)));
     const double h = 0.020 + kSkin;
@@ -81,15 +82,17 @@ void FlatCellList(benchmark::State& state) {
         pairs = 0;
         for (std::size_t i = 0; i < p.x.size(); ++i) {
             const Eigen::Vector3i c = ((p.x[i] - lo) / h).array().floor().cast<int>();
-            for (int dz = -1; dz <= 1; ++dz)
+            for (int dx = 0; dx <= 1; ++dx)
                 for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx) {
+                    for (int dz = -1; dz <= 1; ++dz) {
+                        if (dx == 0 && (dy < 0 || (dy == 0 && dz < 0))) continue;  // backward half
                         const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
+                        const bool own = dx == 0 && dy == 0 && dz == 0;
                         if ((q.array() < 0).any() || (q.array() >= dims.array()).any()) continue;
                         const std::size_t cell = (static_cast<std::size_t>(q.z()) * dims.y() + q.y()) * dims.x() + q.x();
                         for (Index s = start[cell]; s < start[cell + 1]; ++s) {
                             const Index j = sorted[s];
-                            if (j <= i) continue;
+                            if (own && j <= i) continue;
                             const double reach = p.r[i] + p.r[j] + kSkin;
                             pairs += (p.x[i] - p.x[j]).squaredNorm() < reach * reach;
                         }

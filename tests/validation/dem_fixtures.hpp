@@ -75,11 +75,11 @@ inline double clippedRestitution(double eta) {
 }
 
 /// Two 10 mm spheres meeting head-on at 1 m/s; returns the measured restitution.
-inline double headOnRestitution(double eta, bool clip, double dt_safety = 0.02) {
+inline double headOnRestitution(double eta, bool clip, double dt_safety = 0.02, double gap = 1e-4) {
     Scene s = emptyScene(frictionless(eta, clip), Vec3::Zero());
     const double v0 = 0.5;
-    s.particles.add(Vec3(-kRadius - 1e-4, 0, 0), Vec3(v0, 0, 0), kRadius, kDensity, bulk(), 0);
-    s.particles.add(Vec3(kRadius + 1e-4, 0, 0), Vec3(-v0, 0, 0), kRadius, kDensity, bulk(), 0);
+    s.particles.add(Vec3(-kRadius - gap, 0, 0), Vec3(v0, 0, 0), kRadius, kDensity, bulk(), 0);
+    s.particles.add(Vec3(kRadius + gap, 0, 0), Vec3(-v0, 0, 0), kRadius, kDensity, bulk(), 0);
     s.settings.dt_safety = dt_safety;  // 0.02: ~150 steps per contact; README has e against dt_safety
     Simulation sim(s);
     runTo(sim, s, 0.02);  // approach (0.4 ms) + contact (~1 ms) + separation
