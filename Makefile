@@ -2,6 +2,8 @@
 BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# The plots use Debian's python3-h5py and python3-matplotlib, so Debian's interpreter.
+PLOT_PYTHON ?= /usr/bin/python3
 
 .PHONY: deps build run test test-fast bench peers clean
 
@@ -17,6 +19,7 @@ build: deps $(BUILD)/CMakeCache.txt
 # The main job on its built-in default: the packing scene (campaigns arrive with their issue).
 run: build
 	$(BUILD)/bin/rubble run scenes/packing.toml --out out/packing
+	$(PLOT_PYTHON) scripts/plots/plot_run.py out/packing
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)

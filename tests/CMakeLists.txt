@@ -1,6 +1,8 @@
 # GoogleTest suites: unit (fast), validation (analytic/published results; label "validation"),
 # cli (command-line contracts and exit codes, run against the built `rubble`).
 include(GoogleTest)
+# Debian's interpreter, which has python3-h5py and python3-matplotlib (scripts/plots).
+find_program(RUBBLE_PLOT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 function(rubble_test_suite name dir labels)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(srcs)
@@ -9,7 +11,8 @@ function(rubble_test_suite name dir labels)
       GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb ${HDF5_C_LIBRARIES})
     target_include_directories(${name} PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
-      RUBBLE_BINARY="$<TARGET_FILE:rubble>" RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      RUBBLE_BINARY="$<TARGET_FILE:rubble>" RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      RUBBLE_PLOT_PYTHON="${RUBBLE_PLOT_PYTHON}")
     gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()

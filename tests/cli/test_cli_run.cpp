@@ -270,4 +270,17 @@ TEST(CliRun, UnstableRunExitsThreeAfterWritingTheSummary) {
         EXPECT_NE(entry.path().extension(), ".tmp") << "left behind: " << entry.path();
 }
 
+TEST(CliRun, RunPlotRendersEnergyAndWallForces) {
+    const fs::path dir = freshFolder();
+    const fs::path run = dir / "run";
+    ASSERT_EQ(rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted(run.string())).exit_code, 0);
+    const std::string cmd = quoted(RUBBLE_PLOT_PYTHON) + " " + quoted(std::string(RUBBLE_SOURCE_DIR) + "/scripts/plots/plot_run.py") +
+                            " " + quoted(run.string()) + " > " + quoted((dir / "plot.txt").string()) + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "plot.txt");
+    ASSERT_TRUE(fs::exists(run / "run.png"));
+    const std::string png = readText(run / "run.png");
+    EXPECT_GT(png.size(), 10000u);                    // a real figure, not an empty canvas
+    EXPECT_EQ(png.substr(1, 3), std::string("PNG"));  // PNG signature
+}
+
 }  // namespace

@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Plots a rubble run directory: the energy ledger over time and the force on each wall.
+
+usage: plot_run.py RUN_DIR [--out FILE.png]    (reads RUN_DIR/timeseries.h5; Debian python3-h5py,
+python3-matplotlib)
+"""
+import argparse
+import pathlib
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+LEDGER = [
+    ("kinetic_translation", "kinetic (translation)"),
+    ("kinetic_rotation", "kinetic (rotation)"),
+    ("elastic", "contact elastic"),
+    ("dissipated_normal", "dissipated, normal dashpot"),
+    ("dissipated_tangential", "dissipated, tangential dashpot"),
+    ("dissipated_friction", "dissipated, friction"),
+    ("dissipated_rolling", "dissipated, rolling"),
+    ("wall_work", "work of moving walls"),
+]
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("run_dir", type=pathlib.Path)
+    parser.add_argument("--out", type=pathlib.Path, help="PNG (default RUN_DIR/run.png)")
+    args = parser.parse_args()
+    path = args.run_dir / "timeseries.h5"
+    if not path.exists():
+        print(f"plot_run: {path}: no such file", file=sys.stderr)
+        return 2
+    with h5py.File(path, "r") as ts:
+        t = ts["time"][:]
+        energy = {k: ts["energy"][k][:] for k in ts["energy"]}
+        walls = {name: {k: ts["walls"][name][k][:] for k in ts["walls"][name]} for name in ts.get("walls", {})}
+    potential = energy["potential_gravity"] - energy["potential_gravity"][0]
+    rows = 3 if walls else 2
+    fig, axes = plt.subplots(rows, 1, figsize=(8, 3.2 * rows), sharex=True)
+    ax = axes[0]
+    ax.plot(t, -potential, label="gravity potential released", color="k", lw=1.5)
+    for key, label in LEDGER:
+        if key in energy and abs(energy[key]).max() > 0:
+            ax.plot(t, energy[key], label=label)
+    ax.set_ylabel("energy, J")
+    ax.legend(fontsize=7, ncol=2)
+    ax.set_title(f"{args.run_dir.name}: energy ledger")
+    axes[1].semilogy(t, energy["balance_error"] + 1e-16)
+    axes[1].set_ylabel("balance error (relative)")
+    if walls:
+        for name, f in walls.items():
+            axes[2].plot(t, f["force_normal"], label=f"{name}: normal")
+            axes[2].plot(t, f["force_tangential"], "--", label=f"{name}: tangential")
+        axes[2].set_ylabel("force on wall, N")
+        axes[2].legend(fontsize=7)
+    axes[-1].set_xlabel("time, s")
+    fig.tight_layout()
+    out = args.out or args.run_dir / "run.png"
+    fig.savefig(out, dpi=110)
+    print(f"plot_run: wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
