@@ -14,35 +14,6 @@ double largestDiameter(const Particles& p) {
     return p.size() ? 2.0 * *std::max_element(p.r.begin(), p.r.end()) : 1.0;
 }
 
-/// History of one contact between body a (a stable particle id) and body b (another particle's id
-/// or a wall primitive's index); vectors are in the view of body a.
-struct History {
-    Index a, b;
-    Vec3 shear;
-    Vec3 tangential_damping;
-    double damping_force_prev;
-};
-
-/// Saved histories sorted in place by first id, with a CSR row over ids: a lookup scans the few
-/// contacts of one body, and nothing is copied twice.
-class HistoryStore {
-public:
-    HistoryStore(std::size_t ids, std::vector<History>&& saved) : row_(ids + 1, 0), entries_(std::move(saved)) {
-        std::sort(entries_.begin(), entries_.end(), [](const History& x, const History& y) { return x.a < y.a; });
-        for (const History& h : entries_) ++row_[h.a + 1];
-        for (std::size_t a = 0; a < ids; ++a) row_[a + 1] += row_[a];
-    }
-    const History* find(Index a, Index b) const {
-        for (Index k = row_[a]; k < row_[a + 1]; ++k)
-            if (entries_[k].b == b) return &entries_[k];
-        return nullptr;
-    }
-
-private:
-    std::vector<Index> row_;
-    std::vector<History> entries_;
-};
-
 /// Per-contact history arrays of one contact list (vectors empty when friction is off).
 struct HistoryArrays {
     std::vector<Vec3>& shear;
@@ -52,10 +23,10 @@ struct HistoryArrays {
     bool carries(std::size_t k) const {
         return damping_force_prev[k] != 0.0 || (!shear.empty() && (shear[k] != Vec3::Zero() || tangential_damping[k] != Vec3::Zero()));
     }
-    History save(Index a, Index b, std::size_t k, bool flip) const {
+    SavedHistory save(Index b, std::size_t k, bool flip) const {
         const double sign = flip ? -1.0 : 1.0;
         const bool f = !shear.empty();
-        return {a, b, f ? Vec3(sign * shear[k]) : Vec3::Zero(), f ? Vec3(sign * tangential_damping[k]) : Vec3::Zero(),
+        return {b, f ? Vec3(sign * shear[k]) : Vec3::Zero(), f ? Vec3(sign * tangential_damping[k]) : Vec3::Zero(),
                 damping_force_prev[k]};
     }
     void resize(std::size_t n, bool friction) {
@@ -64,13 +35,42 @@ struct HistoryArrays {
         tangential_damping.resize(friction ? n : 0);
     }
     /// Fills contact k from a saved history (or clears it), flipping vectors to the other view.
-    void load(std::size_t k, const History* h, bool flip) {
+    void load(std::size_t k, const SavedHistory* h, bool flip) {
         const double sign = flip ? -1.0 : 1.0;
         damping_force_prev[k] = h ? h->damping_force_prev : 0.0;
         if (shear.empty()) return;
         shear[k] = h ? Vec3(sign * h->shear) : Vec3::Zero();
         tangential_damping[k] = h ? Vec3(sign * h->tangential_damping) : Vec3::Zero();
     }
+};
+
+/// Saved histories as a CSR by the first body's stable id, placed by counting (no sort) into
+/// buffers that live as long as the broad phase, so rebuilds do not fault in fresh pages.
+class HistoryStore {
+public:
+    HistoryStore(std::vector<Index>& row, std::vector<SavedHistory>& entries) : row_(row), entries_(entries) {}
+    /// Two passes over the contacts: `each(visit)` calls visit(a, b, k, flip) for every contact
+    /// that carries history; `arrays` provides it.
+    template <class Each>
+    void build(std::size_t ids, const HistoryArrays& arrays, Each&& each) {
+        row_.assign(ids + 1, 0);
+        each([&](Index a, Index, std::size_t, bool) { ++row_[a + 1]; });
+        for (std::size_t a = 0; a < ids; ++a) row_[a + 1] += row_[a];
+        entries_.resize(row_[ids]);
+        std::vector<Index>& fill = scratch_;
+        fill.assign(row_.begin(), row_.end() - 1);
+        each([&](Index a, Index b, std::size_t k, bool flip) { entries_[fill[a]++] = arrays.save(b, k, flip); });
+    }
+    const SavedHistory* find(Index a, Index b) const {
+        for (Index k = row_[a]; k < row_[a + 1]; ++k)
+            if (entries_[k].b == b) return &entries_[k];
+        return nullptr;
+    }
+
+private:
+    std::vector<Index>& row_;
+    std::vector<SavedHistory>& entries_;
+    std::vector<Index> scratch_;
 };
 
 }  // namespace
@@ -88,23 +88,20 @@ void BroadPhase::rebuild(Scene& scene) {
     // 1. Save the history of contacts that carry some, by stable id.
     HistoryArrays pair_arrays{pc.shear, pc.tangential_damping_prev, pc.damping_force_prev};
     HistoryArrays wall_arrays{wc.shear, wc.tangential_damping_prev, wc.damping_force_prev};
-    std::vector<History> pair_saved, wall_saved;
-    std::size_t carrying = 0;  // exact reservations: the saved copy is the rebuild's largest transient
-    for (std::size_t k = 0; k < pc.size(); ++k) carrying += pair_arrays.carries(k);
-    pair_saved.reserve(carrying);
-    carrying = 0;
-    for (std::size_t k = 0; k < wc.size(); ++k) carrying += wall_arrays.carries(k);
-    wall_saved.reserve(carrying);
-    for (std::size_t i = 0; i + 1 < pc.row.size(); ++i)
-        for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
-            if (!pair_arrays.carries(k)) continue;
-            const Index a = p.id[i], b = p.id[pc.other[k]];
-            pair_saved.push_back(pair_arrays.save(std::min(a, b), std::max(a, b), k, a > b));
-        }
-    for (std::size_t i = 0; i + 1 < wc.row.size(); ++i)
-        for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k)
-            if (wall_arrays.carries(k)) wall_saved.push_back(wall_arrays.save(p.id[i], wc.primitive[k], k, false));
-    const HistoryStore pair_hist(n, std::move(pair_saved)), wall_hist(n, std::move(wall_saved));
+    HistoryStore pair_hist(history_row_[0], history_[0]), wall_hist(history_row_[1], history_[1]);
+    pair_hist.build(n, pair_arrays, [&](auto&& visit) {
+        for (std::size_t i = 0; i + 1 < pc.row.size(); ++i)
+            for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
+                if (!pair_arrays.carries(k)) continue;
+                const Index a = p.id[i], b = p.id[pc.other[k]];
+                visit(std::min(a, b), std::max(a, b), k, a > b);
+            }
+    });
+    wall_hist.build(n, wall_arrays, [&](auto&& visit) {
+        for (std::size_t i = 0; i + 1 < wc.row.size(); ++i)
+            for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k)
+                if (wall_arrays.carries(k)) visit(p.id[i], wc.primitive[k], k, false);
+    });
 
     // 2. Re-sort particles by cell for locality, bin them, sweep for pairs.
     const std::vector<Index> order = grid_.cellOrder(p.x, p.id);

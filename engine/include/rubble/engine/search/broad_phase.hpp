@@ -8,6 +8,15 @@
 
 namespace rubble {
 
+/// History of one contact, filed under the stable id of its first body; b is the other body's id
+/// (or a wall primitive's index); vectors are in the view of the first body.
+struct SavedHistory {
+    Index b;
+    Vec3 shear;
+    Vec3 tangential_damping;
+    double damping_force_prev;
+};
+
 class BroadPhase {
 public:
     /// The voxel size is d_max + skin of the scene's particles.
@@ -24,6 +33,9 @@ public:
 private:
     double skin_;
     CellGrid grid_;
+    /// Saved contact histories (pairs, walls) as CSR by stable id; kept between rebuilds.
+    std::vector<Index> history_row_[2];
+    std::vector<SavedHistory> history_[2];
 };
 
 }  // namespace rubble
