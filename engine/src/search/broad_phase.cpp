@@ -49,8 +49,8 @@ struct HistoryArrays {
 class HistoryStore {
 public:
     HistoryStore(std::vector<Index>& row, std::vector<SavedHistory>& entries) : row_(row), entries_(entries) {}
-    /// Two passes over the contacts: `each(visit)` calls visit(a, b, k, flip) for every contact
-    /// that carries history; `arrays` provides it.
+    /// Two passes over the contacts: `each(visit)` calls visit(a, b, k, flip) for every contact k
+    /// that carries history (held in `arrays`), a being the smaller id.
     template <class Each>
     void build(std::size_t ids, const HistoryArrays& arrays, Each&& each) {
         row_.assign(ids + 1, 0);
