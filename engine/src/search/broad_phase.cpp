@@ -10,6 +10,14 @@ namespace rubble {
 
 namespace {
 
+/// Resizes a per-contact array, reserving a quarter more when it must grow: contact counts
+/// fluctuate from rebuild to rebuild, and each reallocation faults in fresh pages.
+template <class T>
+void resizeWithHeadroom(std::vector<T>& v, std::size_t n) {
+    if (n > v.capacity()) v.reserve(n + n / 4);
+    v.resize(n);
+}
+
 double largestDiameter(const Particles& p) {
     return p.size() ? 2.0 * *std::max_element(p.r.begin(), p.r.end()) : 1.0;
 }
@@ -30,9 +38,9 @@ struct HistoryArrays {
                 damping_force_prev[k]};
     }
     void resize(std::size_t n, bool friction) {
-        damping_force_prev.resize(n);
-        shear.resize(friction ? n : 0);
-        tangential_damping.resize(friction ? n : 0);
+        resizeWithHeadroom(damping_force_prev, n);
+        resizeWithHeadroom(shear, friction ? n : 0);
+        resizeWithHeadroom(tangential_damping, friction ? n : 0);
     }
     /// Fills contact k from a saved history (or clears it), flipping vectors to the other view.
     void load(std::size_t k, const SavedHistory* h, bool flip) {
@@ -109,12 +117,12 @@ void BroadPhase::rebuild(Scene& scene) {
     grid_.build(p.x);
     grid_.findPairs(p.x, p.r, skin_, pc.row, pc.other);
     const std::size_t np = pc.size();
-    pc.result.assign(np, PairForce{});
+    resizeWithHeadroom(pc.result, np);  // every slot is written by the next force pass
     pair_arrays.resize(np, friction);
     if (scene.contact_table.anyRollingFriction() && friction) pc.rolling.assign(np, Vec3::Zero());
     else pc.rolling.clear();
 
-    pc.owner.resize(np);
+    resizeWithHeadroom(pc.owner, np);
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
         const Index a = p.id[i];
         for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
@@ -128,7 +136,7 @@ void BroadPhase::rebuild(Scene& scene) {
     pc.incoming_row.assign(n + 1, 0);
     for (std::size_t k = 0; k < np; ++k) ++pc.incoming_row[pc.other[k] + 1];
     for (std::size_t j = 0; j < n; ++j) pc.incoming_row[j + 1] += pc.incoming_row[j];
-    pc.incoming_pair.resize(np);
+    resizeWithHeadroom(pc.incoming_pair, np);
     {
         std::vector<Index> fill(pc.incoming_row.begin(), pc.incoming_row.end() - 1);
         for (std::size_t k = 0; k < np; ++k) pc.incoming_pair[fill[pc.other[k]]++] = static_cast<Index>(k);

@@ -131,6 +131,7 @@ void CellGrid::findPairs(std::span<const Vec3> x, std::span<const double> r, dou
         }
     });
     for (std::size_t i = 0; i < n; ++i) row[i + 1] += row[i];
+    if (row[n] > other.capacity()) other.reserve(row[n] + row[n] / 4);  // counts fluctuate between rebuilds
     other.resize(row[n]);
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
         std::copy(chunk_other[chunk].begin(), chunk_other[chunk].end(), other.begin() + row[chunk * kChunk]);
