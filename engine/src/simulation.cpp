@@ -30,7 +30,7 @@ public:
         return s.str();
     }
     void step(Scene& scene, StepState& state) override {
-        if (bp_.needsRebuild(state.max_displacement_squared)) bp_.rebuild(scene);
+        if (bp_.needsRebuild(state.particles.max_displacement_squared)) bp_.rebuild(scene);
     }
 
 private:
@@ -60,7 +60,6 @@ public:
     }
     void step(Scene& scene, StepState& state) override {
         state.particles = dem::wallsGatherIntegrate<Friction, Rolling>(scene, state.measure_energy);
-        state.max_displacement_squared = state.particles.max_displacement_squared;
         scene.energy.wall_work += state.particles.wall_work;
         addDissipation(scene.energy, state.particles.dissipated);
     }

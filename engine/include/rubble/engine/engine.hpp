@@ -13,8 +13,7 @@ namespace rubble {
 struct StepState {
     bool measure_energy = false;
     dem::PairPassResult pairs;
-    dem::ParticlePassResult particles;
-    double max_displacement_squared = 0.0;  ///< from the last particle pass (Verlet trigger)
+    dem::ParticlePassResult particles;  ///< of the last step until this step's pass (Verlet trigger)
 };
 
 class Engine {

@@ -40,7 +40,6 @@ struct Scene {
     std::uint64_t step = 0;
     std::uint64_t rebuilds = 0;
 
-    bool friction() const { return particles.rotating(); }
     double skin() const;
     /// Adds a wall with its own material: its contact with particle material 0 uses `contact`.
     Index addWall(const std::string& wall_name, const ContactPairParameters& contact,
