@@ -1,8 +1,10 @@
 # rubble_engine — time stepping: state, pipeline, contact search, DEM, energy, HDF5/XDMF output.
-# OpenVDB is included only by src/search/vdb_*.cpp, HDF5 only by src/io/h5_*.cpp.
+# OpenVDB is included only by src/search/vdb_*.cpp, header-only (its tree nodes; see
+# src/search/vdb_tree.hpp for why libopenvdb.so is not linked), HDF5 only by src/io/h5_*.cpp.
 file(GLOB_RECURSE RUBBLE_ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(rubble_engine ${RUBBLE_ENGINE_SOURCES})
-target_include_directories(rubble_engine PUBLIC include PRIVATE ${HDF5_INCLUDE_DIRS})
+target_include_directories(rubble_engine PUBLIC include
+  PRIVATE ${HDF5_INCLUDE_DIRS} $<TARGET_PROPERTY:OpenVDB::openvdb,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(rubble_engine
   PUBLIC rubble_materials Eigen3::Eigen TBB::tbb
-  PRIVATE OpenVDB::openvdb ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)
+  PRIVATE ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)

@@ -1,9 +1,10 @@
 // CellGrid on an OpenVDB Int64 tree: each active voxel stores the packed [begin, end) slot range
 // of its particles in the cell-sorted arrays; the pair sweep walks particles in slot order with one
-// ValueAccessor per task (no allocation per query), chunk outputs concatenated in chunk order.
+// leaf cache per task (no allocation per query), chunk outputs concatenated in chunk order.
 #include "rubble/engine/search/cell_grid.hpp"
 
-#include <openvdb/openvdb.h>
+#include "vdb_tree.hpp"
+
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
@@ -16,15 +17,15 @@
 namespace rubble {
 
 struct CellGrid::Tree {
-    openvdb::Int64Tree tree{0};
+    vdb::Root<std::int64_t> root{0};
 };
 
 namespace {
 constexpr int kMaxCell = 1 << 20;
 constexpr std::size_t kChunk = 512;
 
-openvdb::Coord cellOf(const Vec3& x, double inv_h) {
-    return openvdb::Coord(static_cast<int>(std::floor(x[0] * inv_h)), static_cast<int>(std::floor(x[1] * inv_h)),
+vdb::Coord cellOf(const Vec3& x, double inv_h) {
+    return vdb::Coord(static_cast<int>(std::floor(x[0] * inv_h)), static_cast<int>(std::floor(x[1] * inv_h)),
                           static_cast<int>(std::floor(x[2] * inv_h)));
 }
 
@@ -34,7 +35,7 @@ std::uint64_t spreadBits18(std::uint64_t v) {  // interleave 18 bits with two ze
     return r;
 }
 
-std::uint64_t cellKey(const openvdb::Coord& c) {
+std::uint64_t cellKey(const vdb::Coord& c) {
     const auto leaf = [](int v) { return static_cast<std::uint64_t>((v >> 3) + (1 << 17)); };
     const std::uint64_t morton = spreadBits18(leaf(c.x())) << 2 | spreadBits18(leaf(c.y())) << 1 | spreadBits18(leaf(c.z()));
     const std::uint64_t voxel = static_cast<std::uint64_t>((c.x() & 7) << 6 | (c.y() & 7) << 3 | (c.z() & 7));
@@ -75,20 +76,20 @@ std::vector<Index> CellGrid::cellOrder(std::span<const Vec3> x, std::span<const 
 }
 
 void CellGrid::build(std::span<const Vec3> x) {
-    tree_->tree.clear();
+    tree_->root.clear();
     const double inv_h = 1.0 / voxel_size_;
-    openvdb::tree::ValueAccessor<openvdb::Int64Tree> acc(tree_->tree);
+    vdb::LeafWriter<std::int64_t> writer(tree_->root);
     std::size_t begin = 0;
     while (begin < x.size()) {
-        const openvdb::Coord c = cellOf(x[begin], inv_h);
+        const vdb::Coord c = cellOf(x[begin], inv_h);
         std::size_t end = begin + 1;
         while (end < x.size() && cellOf(x[end], inv_h) == c) ++end;
-        acc.setValueOn(c, static_cast<openvdb::Int64>(begin << 32 | end));
+        writer.setOn(c, static_cast<std::int64_t>(begin << 32 | end));
         begin = end;
     }
 }
 
-std::size_t CellGrid::occupiedVoxels() const { return tree_->tree.activeVoxelCount(); }
+std::size_t CellGrid::occupiedVoxels() const { return tree_->root.onVoxelCount(); }
 
 void CellGrid::findPairs(std::span<const Vec3> x, std::span<const double> r, double skin, std::vector<Index>& row,
                          std::vector<Index>& other) const {
@@ -97,9 +98,8 @@ void CellGrid::findPairs(std::span<const Vec3> x, std::span<const double> r, dou
     std::vector<std::vector<Index>> chunk_other(chunks);
     row.assign(n + 1, 0);
     const double inv_h = 1.0 / voxel_size_;
-    const openvdb::Int64Tree& tree = tree_->tree;
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
-        openvdb::tree::ValueAccessor<const openvdb::Int64Tree> acc(tree);
+        vdb::ConstLeafCache<std::int64_t> acc(tree_->root);
         std::vector<Index>& out = chunk_other[chunk];
         const std::size_t lo = chunk * kChunk, hi = std::min(n, lo + kChunk);
         const auto scan = [&](std::size_t i, std::size_t jb, std::size_t je) {
@@ -109,20 +109,20 @@ void CellGrid::findPairs(std::span<const Vec3> x, std::span<const double> r, dou
             }
         };
         // Particles of one voxel are consecutive: its neighbour ranges are probed once per voxel.
-        openvdb::Coord voxel(std::numeric_limits<openvdb::Int32>::max());
+        vdb::Coord voxel(std::numeric_limits<int>::max());
         std::size_t own_end = 0, ranges = 0;
         std::array<std::pair<std::size_t, std::size_t>, kForward.size()> range;
         for (std::size_t i = lo; i < hi; ++i) {
             const std::size_t before = out.size();
-            const openvdb::Coord c = cellOf(x[i], inv_h);
+            const vdb::Coord c = cellOf(x[i], inv_h);
             if (c != voxel) {
                 voxel = c;
-                openvdb::Int64 packed = 0;
-                acc.probeValue(c, packed);
+                std::int64_t packed = 0;
+                acc.probe(c, packed);
                 own_end = static_cast<std::size_t>(packed & 0xffffffff);
                 ranges = 0;
                 for (const auto& d : kForward)
-                    if (acc.probeValue(c.offsetBy(d[0], d[1], d[2]), packed))
+                    if (acc.probe(c.offsetBy(d[0], d[1], d[2]), packed))
                         range[ranges++] = {static_cast<std::size_t>(packed >> 32), static_cast<std::size_t>(packed & 0xffffffff)};
             }
             scan(i, i + 1, own_end);
