@@ -115,8 +115,15 @@ std::string finalParticlesCsv(const Particles& p) {
 }
 
 std::size_t contactsInTouch(const Scene& scene) {
-    return static_cast<std::size_t>(std::count_if(scene.pairs.result.begin(), scene.pairs.result.end(),
-                                                  [](const PairForce& r) { return r.force != Vec3::Zero(); }));
+    const Particles& p = scene.particles;
+    const PairContacts& pc = scene.pairs;
+    std::size_t touching = 0;
+    for (std::size_t k = 0; k < pc.size(); ++k) {
+        const Index i = pc.owner[k], j = pc.other[k];
+        const double reach = p.r[i] + p.r[j];
+        touching += (p.x[i] - p.x[j]).squaredNorm() < reach * reach;
+    }
+    return touching;
 }
 
 std::string hex(std::uint64_t v) {

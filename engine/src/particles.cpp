@@ -14,9 +14,8 @@ void Particles::add(const Vec3& position, const Vec3& velocity, double radius, d
     x_build.push_back(position);
     r.push_back(radius);
     m.push_back(mass);
-    inv_m.push_back(1.0 / mass);
     inv_inertia.push_back(1.0 / (0.4 * mass * radius * radius));
-    kr.push_back(bulk_modulus * radius);
+    constants.push_back({radius, bulk_modulus * radius, 1.0 / mass});
     material.push_back(material_id);
     id.push_back(static_cast<Index>(id.size()));
 }
@@ -45,9 +44,9 @@ void Particles::permute(std::span<const Index> order) {
     permuteArray(x_build, order, v3);
     permuteArray(r, order, d);
     permuteArray(m, order, d);
-    permuteArray(inv_m, order, d);
     permuteArray(inv_inertia, order, d);
-    permuteArray(kr, order, d);
+    std::vector<SphereConstants> c;
+    permuteArray(constants, order, c);
     std::vector<std::uint16_t> u16;
     permuteArray(material, order, u16);
     std::vector<Index> ids;

@@ -24,7 +24,7 @@ std::vector<Extremes> materialExtremes(const Particles& p, std::size_t materials
             continue;
         }
         if (p.m[i] < p.m[m.lightest]) m.lightest = i;
-        if (p.kr[i] > p.kr[m.stiffest]) m.stiffest = i;
+        if (p.constants[i].kr > p.constants[m.stiffest].kr) m.stiffest = i;
         if (p.r[i] < p.r[m.smallest]) m.smallest = i;
     }
     return e;
@@ -49,7 +49,7 @@ CriticalStep criticalStep(const Scene& scene) {
                 for (std::size_t j : {ext[b].lightest, ext[b].stiffest}) {
                     std::ostringstream what;
                     what << "particle-particle contact (radii " << p.r[i] << " m and " << p.r[j] << " m)";
-                    consider(1.0 / (p.inv_m[i] + p.inv_m[j]), normalStiffness(par, p.kr[i], p.kr[j]), par.damping_normal,
+                    consider(1.0 / (p.constants[i].inv_m + p.constants[j].inv_m), normalStiffness(par, p.constants[i].kr, p.constants[j].kr), par.damping_normal,
                              what.str());
                 }
         }
@@ -58,7 +58,7 @@ CriticalStep criticalStep(const Scene& scene) {
             for (std::size_t i : {ext[a].lightest, ext[a].stiffest}) {
                 std::ostringstream what;
                 what << "particle-wall contact with '" << w.name << "' (radius " << p.r[i] << " m)";
-                consider(p.m[i], normalStiffness(par, p.kr[i], std::numeric_limits<double>::infinity()),
+                consider(p.m[i], normalStiffness(par, p.constants[i].kr, std::numeric_limits<double>::infinity()),
                          par.damping_normal, what.str());
             }
         }
@@ -79,12 +79,12 @@ double predictedImpactOverlapRatio(const Scene& scene) {
         if (!ext[a].present) continue;
         const std::size_t i = ext[a].smallest;
         const auto& par = scene.contact_table(a, a);
-        const double kn = normalStiffness(par, p.kr[i], p.kr[i]);
+        const double kn = normalStiffness(par, p.constants[i].kr, p.constants[i].kr);
         const double omega = std::sqrt(kn / (0.5 * p.m[i]));
         worst = std::max(worst, 2.0 * vmax / omega / p.r[i]);
         for (const Wall& w : scene.walls.walls) {
             const auto& pw = scene.contact_table(a, w.material);
-            const double knw = normalStiffness(pw, p.kr[i], std::numeric_limits<double>::infinity());
+            const double knw = normalStiffness(pw, p.constants[i].kr, std::numeric_limits<double>::infinity());
             worst = std::max(worst, (vmax + wall_speed) / std::sqrt(knw / p.m[i]) / p.r[i]);
         }
     }

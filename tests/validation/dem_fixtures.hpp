@@ -100,8 +100,9 @@ inline double wallRestitution(double eta, bool clip, double dt_safety = 0.02) {
     return s.particles.v[0].z() / v0;
 }
 
-/// 1000 spheres (10-20 mm) with random velocities of about 1 m/s in a closed box, no gravity.
-inline Scene gasInABox(double damping, double friction) {
+/// `count` spheres (10-20 mm) with random velocities of about 1 m/s in a closed box (or free, without
+/// the box), no gravity.
+inline Scene gasInABox(double damping, double friction, std::size_t count = 1000, bool box = true) {
     ContactPairParameters c;
     c.damping_normal = damping;
     c.damping_tangential = damping;
@@ -109,7 +110,7 @@ inline Scene gasInABox(double damping, double friction) {
     Scene s = emptyScene(c, Vec3::Zero());
     geometry::BoxPackingSpec spec;
     spec.lo = Vec3::Zero();
-    spec.count = 1000;
+    spec.count = count;
     spec.d_min = 0.010;
     spec.d_max = 0.020;
     spec.hi = geometry::autoRegionSize(spec.count, spec.d_min, spec.d_max, 0.25, 1.0);
@@ -118,8 +119,7 @@ inline Scene gasInABox(double damping, double friction) {
     std::normal_distribution<double> normal(0.0, 0.6);
     for (std::size_t i = 0; i < packing.centres.size(); ++i)
         s.particles.add(packing.centres[i], Vec3(normal(rng), normal(rng), normal(rng)), packing.radii[i], kDensity, bulk(), 0);
-    const Index w = s.addWall("box", c);
-    s.walls.addBoxContainer(w, spec.lo, spec.hi, false);
+    if (box) s.walls.addBoxContainer(s.addWall("box", c), spec.lo, spec.hi, false);
     s.settings.output_interval = 1e-3;
     // 0.05 x the single-contact critical step: the energy error per collision falls steeply with dt
     // (README, "Error against run time", has the drift at other steps).

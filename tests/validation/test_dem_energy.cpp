@@ -48,6 +48,32 @@ TEST(EnergyLedger, FrictionalDampedGasBalancesDissipation) {
     EXPECT_LT(s.energy.maxBalanceError(), 1e-3);
 }
 
+// Newton's third law through the force blocks: 5000 free spheres span several blocks of
+// kForceBlock slots, so many contacts hand their force across blocks; linear momentum stays put to
+// round-off with damping and friction on.
+TEST(Momentum, FreeCloudAcrossForceBlocksConservesLinearMomentum) {
+    Scene s = gasInABox(0.3, 0.5, 5000, false);
+    ASSERT_GT(s.particles.size(), 2 * std::size_t(kForceBlock));
+    const auto momentum = [&] {
+        Vec3 sum = Vec3::Zero();
+        double scale = 0.0;
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            sum += s.particles.m[i] * s.particles.v[i];
+            scale += s.particles.m[i] * s.particles.v[i].norm();
+        }
+        return std::pair(sum, scale);
+    };
+    const auto [p0, scale] = momentum();
+    Simulation sim(s);
+    s.settings.end_time = 2000 * s.dt;
+    NullSink sink;
+    ASSERT_TRUE(sim.run(sink).stable);
+    const std::size_t crossing = s.pairs.incoming_external.size();
+    EXPECT_GT(crossing, 100u);                                       // the block-crossing path is used
+    EXPECT_GT(s.energy.current.dissipated_normal, 0.0);              // and the spheres did collide
+    EXPECT_LT((momentum().first - p0).norm(), 1e-12 * scale) << "momentum change " << (momentum().first - p0).transpose();
+}
+
 TEST(Determinism, PackingIsBitwiseEqualOnOneAndTwoThreads) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rubble_determinism";
     std::string digest[2];

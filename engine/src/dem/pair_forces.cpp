@@ -1,9 +1,12 @@
-// Pass 1: particle–particle contact forces (Eq. 13-17), one flat loop over the contacts in fixed
-// blocks; each contact's force goes into its own slot, dissipation into the block's sums.
+// Pass 1: particle–particle contact forces (Eq. 13-17), per fixed block of particles, over the
+// block's contacts kLanes at a time (one per SIMD lane). Each force goes, in contact order, into the
+// owner's sum and, when the other particle is in the block too, into its sum; otherwise into the
+// contact's `external` slot for the other's gather. Dissipation goes into the block's sums.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <array>
 
 #include "rubble/engine/dem/contact_kernels.hpp"
 #include "rubble/engine/dem/dem_passes.hpp"
@@ -11,7 +14,9 @@
 namespace rubble::dem {
 
 namespace {
-constexpr std::size_t kGrain = 4096;  // contacts per block: fixed, so sums are thread-count independent
+
+using Slots = std::array<Index, kLanes>;
+constexpr std::size_t kAhead = 8 * kLanes;  // prefetch distance, contacts
 
 PairPassResult join(PairPassResult a, const PairPassResult& b) {
     if (b.max_overlap_ratio > a.max_overlap_ratio) {
@@ -23,6 +28,171 @@ PairPassResult join(PairPassResult a, const PairPassResult& b) {
     a.dissipated += b.dissipated;
     return a;
 }
+
+// Particle state of each lane's owner or other side (triples: Vec3 arrays and SphereConstants).
+struct Side {
+    Slots slot;
+    LaneOffsets vector;
+    explicit Side(const Slots& s) : slot(s) {
+        for (int l = 0; l < kLanes; ++l) vector.v[l] = static_cast<std::int32_t>(3 * s[l]);
+    }
+    V3<Lane> of(const std::vector<Vec3>& a) const { return gatherTriples(a.data()->data(), vector); }
+    V3<Lane> of(const std::vector<SphereConstants>& a) const { return gatherTriples(&a.data()->r, vector); }
+};
+
+// Per-contact history of the tile [k0, k0 + count): lanes past count read zero and are not stored.
+struct Tile {
+    std::size_t k0, count;
+    LaneMask valid;
+    LaneOffsets vector;
+    Tile(std::size_t first, std::size_t n) : k0(first), count(n) {
+        for (int l = 0; l < kLanes; ++l) vector.v[l] = 3 * (static_cast<std::size_t>(l) < n ? l : 0);
+        valid = Lane([](auto l) { return static_cast<double>(l); }) < Lane(static_cast<double>(n));
+    }
+    Lane load(const std::vector<double>& a) const {
+        Lane v(0.0);
+        stdx::where(valid, v).copy_from(a.data() + k0, stdx::element_aligned);
+        return v;
+    }
+    V3<Lane> load(const std::vector<Vec3>& a) const {
+        const V3<Lane> v = gatherTriples(a[k0].data(), vector);
+        return select(valid, v, V3<Lane>{Lane(0.0), Lane(0.0), Lane(0.0)});
+    }
+};
+
+// Lanes to memory, then per contact: the AoS per-contact arrays take whole records.
+struct Spilled {
+    alignas(64) double x[kLanes], y[kLanes], z[kLanes];
+    explicit Spilled(const V3<Lane>& v) {
+        v.x.copy_to(x, stdx::vector_aligned);
+        v.y.copy_to(y, stdx::vector_aligned);
+        v.z.copy_to(z, stdx::vector_aligned);
+    }
+    Vec3 operator[](std::size_t l) const { return {x[l], y[l], z[l]}; }
+};
+
+/// The law of each lane's material pair: one broadcast when the tile has a single pair (the usual case).
+LawOf<Lane> tileLaw(const ContactTable& table, const Particles& p, const Side& a, const Side& b) {
+    std::array<const PairLaw*, kLanes> laws;
+    bool uniform = true;
+    for (int l = 0; l < kLanes; ++l) {
+        laws[l] = &table.law(p.material[a.slot[l]], p.material[b.slot[l]]);
+        uniform &= laws[l] == laws[0];
+    }
+    if (uniform) {
+        const PairLaw& l = *laws[0];
+        return {Lane(l.kn_absolute), Lane(l.norm_k), Lane(l.shear_k),         Lane(l.cn_factor),
+                Lane(l.ct_factor),   Lane(l.friction), Lane(l.rolling_friction), LaneMask(l.clip_tension)};
+    }
+    LawOf<Lane> law{Lane([&](auto l) { return laws[l]->kn_absolute; }),
+                    Lane([&](auto l) { return laws[l]->norm_k; }),
+                    Lane([&](auto l) { return laws[l]->shear_k; }),
+                    Lane([&](auto l) { return laws[l]->cn_factor; }),
+                    Lane([&](auto l) { return laws[l]->ct_factor; }),
+                    Lane([&](auto l) { return laws[l]->friction; }),
+                    Lane([&](auto l) { return laws[l]->rolling_friction; }),
+                    LaneMask(false)};
+    for (int l = 0; l < kLanes; ++l) law.clip_tension[l] = laws[l]->clip_tension;
+    return law;
+}
+
+/// Contacts [k0, k0 + count) of the half list, count <= kLanes, owned by the particle block
+/// [first, last); `external` is the next external slot of the block.
+template <bool Friction, bool Rolling>
+[[gnu::flatten]] void pairTile(Particles& p, PairContacts& pc, const ContactTable& table, double dt, std::size_t k0,
+                               std::size_t count, Index first, Index last, Index& external, bool measure_energy,
+                               DissipationOf<Lane>& diss, Lane& elastic, PairPassResult& acc) {
+    // The other sides of a tile kAhead contacts on are random slots: fetch them while this tile runs.
+    const std::size_t ahead_end = std::min(pc.size(), k0 + kAhead + kLanes);
+    for (std::size_t k = k0 + kAhead; k < ahead_end; ++k) {
+        const Index j = pc.other[k];
+        __builtin_prefetch(&p.x[j]);
+        __builtin_prefetch(&p.v[j]);
+        if constexpr (Friction) __builtin_prefetch(&p.w[j]);
+        __builtin_prefetch(&p.constants[j]);
+        __builtin_prefetch(&p.material[j]);
+        __builtin_prefetch(&pc.force_sum[j], 1);
+    }
+    Slots owner, other;  // padding lanes repeat the tile's first contact
+    for (int l = 0; l < kLanes; ++l) {
+        const std::size_t k = k0 + (static_cast<std::size_t>(l) < count ? l : 0);
+        owner[l] = pc.owner[k];
+        other[l] = pc.other[k];
+    }
+    const Side a(owner), b(other);
+    const Tile tile(k0, count);
+    const V3<Lane> d = a.of(p.x) - b.of(p.x);
+    const V3<Lane> ca = a.of(p.constants), cb = b.of(p.constants);  // (r, K r, 1/m)
+    const Lane &ri = ca.x, &rj = cb.x;
+    const Lane reach = ri + rj;
+    const Lane dist2 = dot(d, d);
+    const LaneMask touching = tile.valid && dist2 < reach * reach;
+    const LaneMask apart = dist2 > Lane(0.0);
+    const Lane dist = sqrtOf(dist2);
+    const V3<Lane> n = select(apart, (Lane(1.0) / select(apart, dist, Lane(1.0))) * d,
+                              V3<Lane>{Lane(0.0), Lane(0.0), Lane(1.0)});
+    const Lane delta = reach - dist;
+
+    // Eq. 16-17 inline: k_n = NormK (K r)_i (K r)_j / ((K r)_i + (K r)_j), m* k_n = k_n / (1/m_i + 1/m_j).
+    const LawOf<Lane> law = tileLaw(table, p, a, b);
+    const Lane &kri = ca.y, &krj = cb.y;
+    const Lane kn = select(law.kn_absolute > Lane(0.0), law.kn_absolute, law.norm_k * kri * krj / (kri + krj));
+    const Lane mk = kn / (ca.z + cb.z);
+
+    V3<Lane> vrel = a.of(p.v) - b.of(p.v);
+    V3<Lane> wi{}, wj{}, shear{}, tangential_damping{};
+    if constexpr (Friction) {
+        wi = a.of(p.w);
+        wj = b.of(p.w);
+        vrel = vrel - cross(ri * wi + rj * wj, n);
+        shear = tile.load(pc.shear);
+        tangential_damping = tile.load(pc.tangential_damping_prev);
+    }
+    Lane normal_damping = tile.load(pc.damping_force_prev);
+    const ContactForce<Lane> c = contactForce<Friction>(law, kn, mk, delta, touching, n, vrel, dt, normal_damping,
+                                                        shear, tangential_damping, diss);
+    V3<Lane> torque_arm{}, rolling{};
+    if constexpr (Friction) torque_arm = cross(n, c.tangential);
+    if constexpr (Rolling)
+        rolling = rollingMoment(wi - wj, n, law.rolling_friction, c.fn, ri * rj / reach, dt, diss.rolling);
+    if (measure_energy) elastic += select(touching, contactElasticEnergy(kn, delta, c.kt, shear), Lane(0.0));
+
+    const Lane r_small = minOf(ri, rj);
+    const LaneMask deep = touching && delta > Lane(acc.max_overlap_ratio) * r_small;
+    if (stdx::any_of(deep))
+        for (int l = 0; l < kLanes; ++l)
+            if (deep[l] && delta[l] > acc.max_overlap_ratio * r_small[l]) {
+                acc.max_overlap_ratio = delta[l] / r_small[l];
+                acc.worst_a = p.id[owner[l]];
+                acc.worst_b = p.id[other[l]];
+            }
+
+    const Spilled force(c.force), arm(torque_arm), spring(shear), tangential(tangential_damping), moment(rolling);
+    alignas(64) double normal[kLanes];
+    normal_damping.copy_to(normal, stdx::vector_aligned);
+    for (std::size_t l = 0; l < count; ++l) {
+        const std::size_t k = k0 + l;
+        const Index i = owner[l], j = other[l];
+        const Vec3 f = force[l];
+        pc.force_sum[i] += f;
+        if constexpr (Friction) pc.torque_sum[i] -= p.r[i] * arm[l];
+        if constexpr (Rolling) pc.torque_sum[i] += moment[l];
+        if (j >= first && j < last) {
+            pc.force_sum[j] -= f;
+            if constexpr (Friction) pc.torque_sum[j] -= p.r[j] * arm[l];
+            if constexpr (Rolling) pc.torque_sum[j] -= moment[l];
+        } else {
+            pc.external[external] = {f, arm[l]};
+            if constexpr (Rolling) pc.external_rolling[external] = moment[l];
+            ++external;
+        }
+        pc.damping_force_prev[k] = normal[l];
+        if constexpr (Friction) {
+            pc.shear[k] = spring[l];
+            pc.tangential_damping_prev[k] = tangential[l];
+        }
+    }
+}
 }  // namespace
 
 template <bool Friction, bool Rolling>
@@ -31,78 +201,25 @@ PairPassResult pairForces(Scene& scene, bool measure_energy) {
     PairContacts& pc = scene.pairs;
     const ContactTable& table = scene.contact_table;
     const double dt = scene.dt;
+    const std::size_t n = p.size();
     return tbb::parallel_deterministic_reduce(
-        tbb::blocked_range<std::size_t>(0, pc.size(), kGrain), PairPassResult{},
-        [&](const tbb::blocked_range<std::size_t>& range, PairPassResult acc) {
-            Dissipation& diss = acc.dissipated;
-            for (std::size_t k = range.begin(); k != range.end(); ++k) {
-                const Index i = pc.owner[k];
-                const Vec3 xi = p.x[i], vi = p.v[i];
-                const double ri = p.r[i];
-                Vec3 wi = Vec3::Zero();
-                if constexpr (Friction) wi = p.w[i];
-                const Index j = pc.other[k];
-                const Vec3 d = xi - p.x[j];
-                const double dist2 = d.squaredNorm();
-                const double reach = ri + p.r[j];
-                if (dist2 >= reach * reach) {  // a candidate, not a contact
-                    if (pc.damping_force_prev[k] != 0.0) {
-                        const Vec3 n = d / std::sqrt(dist2);
-                        closeNormalDashpot(-(vi - p.v[j]).dot(n), dt, pc.damping_force_prev[k], diss);
-                    }
-                    pc.result[k] = PairForce{};
-                    if constexpr (Friction) {
-                        if (pc.tangential_damping_prev[k] != Vec3::Zero()) {
-                            const Vec3 n = d / std::sqrt(dist2);
-                            const Vec3 u = vi - p.v[j] - (ri * wi + p.r[j] * p.w[j]).cross(n);
-                            closeTangentialDashpot(u - u.dot(n) * n, dt, pc.tangential_damping_prev[k], diss);
-                        }
-                        pc.shear[k].setZero();
-                    }
-                    if constexpr (Rolling) pc.rolling[k].setZero();
-                    continue;
-                }
-                const double inv_dist = dist2 > 0.0 ? 1.0 / std::sqrt(dist2) : 0.0;
-                const Vec3 n = dist2 > 0.0 ? Vec3(d * inv_dist) : Vec3::UnitZ();
-                const double rj = p.r[j];
-                const double delta = reach - dist2 * inv_dist;
-                // Eq. 16-17 inline (cheaper in memory than storing them per contact, ~3 % slower):
-                // k_n and m* k_n share one division, m* k_n = k_n / (1/m_i + 1/m_j).
-                const PairLaw& law = table.law(p.material[i], p.material[j]);
-                const double inv_m_sum = p.inv_m[i] + p.inv_m[j];
-                const double mk = law.kn_absolute > 0.0
-                                      ? law.kn_absolute / inv_m_sum
-                                      : law.norm_k * p.kr[i] * p.kr[j] / ((p.kr[i] + p.kr[j]) * inv_m_sum);
-                const double kn = mk * inv_m_sum;
-                const double root_mk = std::sqrt(mk);
-                Vec3 vrel = vi - p.v[j];
-                if constexpr (Friction) vrel -= (ri * wi + rj * p.w[j]).cross(n);
-                const double ddot = -vrel.dot(n);
-                const double fn =
-                    normalForce(kn, law.cn_factor * root_mk, delta, ddot, dt, law.clip_tension, pc.damping_force_prev[k], diss);
-                Vec3 f = fn * n;
-                double kt = 0.0;
-                if constexpr (Friction) {
-                    kt = law.shear_k * kn;
-                    const double ct = law.ct_factor * root_mk;
-                    const Vec3 vt = vrel + ddot * n;
-                    const Vec3 ft = tangentialForce(pc.shear[k], pc.tangential_damping_prev[k], n, vt, kt, ct,
-                                                    law.friction * std::max(fn, 0.0), dt, diss);
-                    f += ft;
-                    pc.result[k].torque_arm = n.cross(ft);
-                    if constexpr (Rolling)
-                        pc.rolling[k] =
-                            rollingMoment(wi - p.w[j], n, law.rolling_friction, fn, ri * rj / (ri + rj), dt, diss);
-                }
-                pc.result[k].force = f;
-                const double r_small = std::min(ri, rj);
-                if (delta > acc.max_overlap_ratio * r_small) {
-                    acc.max_overlap_ratio = delta / r_small;
-                    acc.worst_a = p.id[i];
-                    acc.worst_b = p.id[j];
-                }
-                if (measure_energy)
-                    acc.elastic += contactElasticEnergy(kn, delta, kt, Friction ? pc.shear[k] : Vec3::Zero());
+        tbb::blocked_range<std::size_t>(0, (n + kForceBlock - 1) / kForceBlock, 1), PairPassResult{},
+        [&](const tbb::blocked_range<std::size_t>& blocks, PairPassResult acc) {
+            for (std::size_t block = blocks.begin(); block != blocks.end(); ++block) {
+                const Index first = static_cast<Index>(block * kForceBlock);
+                const Index last = static_cast<Index>(std::min<std::size_t>(n, first + kForceBlock));
+                std::fill(pc.force_sum.begin() + first, pc.force_sum.begin() + last, Vec3::Zero());
+                if constexpr (Friction)
+                    std::fill(pc.torque_sum.begin() + first, pc.torque_sum.begin() + last, Vec3::Zero());
+                DissipationOf<Lane> diss;
+                Lane elastic(0.0);
+                Index external = pc.external_begin[block];
+                const std::size_t end = pc.row[last];
+                for (std::size_t k0 = pc.row[first]; k0 < end; k0 += kLanes)
+                    pairTile<Friction, Rolling>(p, pc, table, dt, k0, std::min<std::size_t>(kLanes, end - k0), first,
+                                                last, external, measure_energy, diss, elastic, acc);
+                acc.dissipated += laneSum(diss);
+                acc.elastic += laneSum(elastic);
             }
             return acc;
         },

@@ -1,5 +1,5 @@
 // Pass 2, per particle: its wall contacts (same law as Eq. 14-15 with the wall's infinite mass and
-// stiffness limit), the gather of its pair forces (owned pairs, then incoming, in CSR order), gravity
+// stiffness limit), its pair-force sum and block-crossing pairs (in CSR order), gravity
 // and the leapfrog update v(n+1/2) = v(n-1/2) + a dt, x(n+1) = x(n) + v(n+1/2) dt (Eq. 12).
 #include "rubble/engine/dem/contact_kernels.hpp"
 #include "rubble/engine/dem/dem_passes.hpp"
@@ -80,64 +80,57 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
                             seen_wall[seen++] = prim.wall;
                         }
                     }
-                    if (delta <= 0.0 || duplicate) {
-                        if (wc.damping_force_prev[k] != 0.0)
-                            closeNormalDashpot(-(vi - wall.velocity).dot(n), dt, wc.damping_force_prev[k], diss);
-                        if constexpr (Friction) {
-                            if (wc.tangential_damping_prev[k] != Vec3::Zero()) {
-                                const Vec3 u = vi - wall.velocity - ri * wi.cross(n);
-                                closeTangentialDashpot(u - u.dot(n) * n, dt, wc.tangential_damping_prev[k], diss);
-                            }
-                            wc.shear[k].setZero();
-                        }
+                    const bool touching = delta > 0.0 && !duplicate;
+                    if (!touching && wc.damping_force_prev[k] == 0.0 &&
+                        (!Friction || wc.tangential_damping_prev[k] == Vec3::Zero())) {  // open, nothing to settle
+                        if constexpr (Friction) wc.shear[k].setZero();
                         wc.force[k].setZero();
                         continue;
                     }
-                    const PairLaw& law = table.law(p.material[i], wall.material);
+                    const LawOf<double> law = lawOf(table.law(p.material[i], wall.material));
                     // Wall limit of Eq. 16 (k_n = NormK K_i r_i) and m* = m_i.
-                    const double kn = law.kn_absolute > 0.0 ? law.kn_absolute : law.norm_k * p.kr[i];
-                    const double root_mk = std::sqrt(mi * kn);
-                    Vec3 vrel = vi - wall.velocity;
-                    if constexpr (Friction) vrel -= ri * wi.cross(n);
-                    const double ddot = -vrel.dot(n);
-                    const double fn =
-                        normalForce(kn, law.cn_factor * root_mk, delta, ddot, dt, law.clip_tension,
-                                    wc.damping_force_prev[k], diss);
-                    Vec3 fc = fn * n;
-                    double kt = 0.0;
+                    const double kn = law.kn_absolute > 0.0 ? law.kn_absolute : law.norm_k * p.constants[i].kr;
+                    const V3<double> nv = v3(n);
+                    V3<double> vrel = v3(vi - wall.velocity);
+                    V3<double> shear{}, tangential_damping{};
                     if constexpr (Friction) {
-                        kt = law.shear_k * kn;
-                        const double ct = law.ct_factor * root_mk;
-                        const Vec3 ft = tangentialForce(wc.shear[k], wc.tangential_damping_prev[k], n, vrel + ddot * n, kt, ct, law.friction * std::max(fn, 0.0), dt, diss);
-                        fc += ft;
-                        t -= ri * n.cross(ft);
-                        if constexpr (Rolling) t += rollingMoment(wi, n, law.rolling_friction, fn, ri, dt, diss);
+                        vrel = vrel - ri * cross(v3(wi), nv);
+                        shear = v3(wc.shear[k]);
+                        tangential_damping = v3(wc.tangential_damping_prev[k]);
+                    }
+                    const ContactForce<double> c = contactForce<Friction>(
+                        law, kn, mi * kn, delta, touching, nv, vrel, dt, wc.damping_force_prev[k], shear,
+                        tangential_damping, diss);
+                    const Vec3 fc = toVec3(c.force);
+                    if constexpr (Friction) {
+                        wc.shear[k] = toVec3(shear);
+                        wc.tangential_damping_prev[k] = toVec3(tangential_damping);
+                        t -= ri * n.cross(toVec3(c.tangential));
+                        if constexpr (Rolling)
+                            t += toVec3(rollingMoment(v3(wi), nv, law.rolling_friction, c.fn, ri, dt, diss.rolling));
                     }
                     wc.force[k] = fc;
+                    if (!touching) continue;
                     f += fc;
                     acc.wall_work += fc.dot(wall.velocity) * dt;
                     if (delta > acc.max_wall_overlap_ratio * ri) {
                         acc.max_wall_overlap_ratio = delta / ri;
                         acc.worst_wall_particle = p.id[i];
                     }
-                    if (measure_energy)
-                        acc.elastic_walls += contactElasticEnergy(kn, delta, kt, Friction ? wc.shear[k] : Vec3::Zero());
+                    if (measure_energy) acc.elastic_walls += contactElasticEnergy(kn, delta, c.kt, shear);
                 }
 
-                // Gather: owned pairs (+), then pairs where this particle is the other side (-).
-                for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
-                    f += pc.result[k].force;
-                    if constexpr (Friction) t -= ri * pc.result[k].torque_arm;
-                    if constexpr (Rolling) t += pc.rolling[k];
-                }
+                // Pair forces: the block's sums, then block-crossing pairs where this particle is `other`.
+                f += pc.force_sum[i];
+                if constexpr (Friction) t += pc.torque_sum[i];
                 for (Index q = pc.incoming_row[i]; q < pc.incoming_row[i + 1]; ++q) {
-                    const Index k = pc.incoming_pair[q];
-                    f -= pc.result[k].force;
-                    if constexpr (Friction) t -= ri * pc.result[k].torque_arm;
-                    if constexpr (Rolling) t -= pc.rolling[k];
+                    const Index e = pc.incoming_external[q];
+                    f -= pc.external[e].force;
+                    if constexpr (Friction) t -= ri * pc.external[e].torque_arm;
+                    if constexpr (Rolling) t -= pc.external_rolling[e];
                 }
 
-                const Vec3 v_new = vi + (f * p.inv_m[i]) * dt;
+                const Vec3 v_new = vi + (f * p.constants[i].inv_m) * dt;
                 const Vec3 x_new = xi + v_new * dt;
                 if (measure_energy) {
                     acc.kinetic_translation += 0.5 * mi * vi.dot(v_new);

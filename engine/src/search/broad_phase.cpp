@@ -117,10 +117,7 @@ void BroadPhase::rebuild(Scene& scene) {
     grid_.build(p.x);
     grid_.findPairs(p.x, p.r, skin_, pc.row, pc.other);
     const std::size_t np = pc.size();
-    resizeWithHeadroom(pc.result, np);  // every slot is written by the next force pass
     pair_arrays.resize(np, friction);
-    if (scene.contact_table.anyRollingFriction() && friction) pc.rolling.assign(np, Vec3::Zero());
-    else pc.rolling.clear();
 
     resizeWithHeadroom(pc.owner, np);
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
@@ -132,15 +129,31 @@ void BroadPhase::rebuild(Scene& scene) {
         }
     });
 
-    // 3. Incoming CSR: for particle j, the pairs where it is `other`, ascending pair index.
+    // 3. Force blocks: pairs whose other side lies outside the owner's block get an `external` slot
+    //    (in pair order); the incoming CSR lists, for particle j, those where it is `other`.
+    const std::size_t blocks = (n + kForceBlock - 1) / kForceBlock;
+    const auto crosses = [&](std::size_t k) { return pc.other[k] / kForceBlock != pc.owner[k] / kForceBlock; };
+    pc.external_begin.assign(blocks + 1, 0);
     pc.incoming_row.assign(n + 1, 0);
-    for (std::size_t k = 0; k < np; ++k) ++pc.incoming_row[pc.other[k] + 1];
+    for (std::size_t k = 0; k < np; ++k)
+        if (crosses(k)) {
+            ++pc.external_begin[pc.owner[k] / kForceBlock + 1];
+            ++pc.incoming_row[pc.other[k] + 1];
+        }
+    for (std::size_t b = 0; b < blocks; ++b) pc.external_begin[b + 1] += pc.external_begin[b];
     for (std::size_t j = 0; j < n; ++j) pc.incoming_row[j + 1] += pc.incoming_row[j];
-    resizeWithHeadroom(pc.incoming_pair, np);
+    const std::size_t ne = pc.incoming_row[n];
+    resizeWithHeadroom(pc.external, ne);  // every slot is written by the next force pass
+    resizeWithHeadroom(pc.external_rolling, scene.contact_table.anyRollingFriction() && friction ? ne : 0);
+    resizeWithHeadroom(pc.incoming_external, ne);
     {
         std::vector<Index> fill(pc.incoming_row.begin(), pc.incoming_row.end() - 1);
-        for (std::size_t k = 0; k < np; ++k) pc.incoming_pair[fill[pc.other[k]]++] = static_cast<Index>(k);
+        Index e = 0;
+        for (std::size_t k = 0; k < np; ++k)
+            if (crosses(k)) pc.incoming_external[fill[pc.other[k]]++] = e++;
     }
+    pc.force_sum.resize(n);
+    pc.torque_sum.resize(friction ? n : 0);
 
     // 4. Particle–wall candidates within r + skin of each primitive.
     const auto& prims = scene.walls.primitives;

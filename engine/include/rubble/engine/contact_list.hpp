@@ -9,9 +9,14 @@
 
 namespace rubble {
 
-/// What one particle–particle contact hands to the gather, side by side in one cache line.
+/// Particles are split into fixed blocks of this many slots. A contact whose two particles share a
+/// block adds its force straight into both particles' sums; one that crosses blocks hands the other
+/// side's share over through `external`. Fixed (not per thread), so sums are thread-count independent.
+inline constexpr Index kForceBlock = 2048;
+
+/// What a block-crossing contact hands to the other particle's gather, side by side in one cache line.
 struct PairForce {
-    Vec3 force = Vec3::Zero();       ///< contact force on the owner this step
+    Vec3 force = Vec3::Zero();       ///< contact force on the owner this step (the other gets -force)
     Vec3 torque_arm = Vec3::Zero();  ///< n x F_t: torque on i is -r_i * this, on j is -r_j * this
 };
 
@@ -23,10 +28,14 @@ struct PairContacts {
     std::vector<Vec3> shear;     ///< tangential spring, owner's view (friction only)
     std::vector<double> damping_force_prev;  ///< normal dashpot force of the last step (energy)
     std::vector<Vec3> tangential_damping_prev;  ///< tangential dashpot force of the last step (friction only)
-    std::vector<PairForce> result;  ///< this step's force and torque arm
-    std::vector<Vec3> rolling;   ///< rolling-resistance moment on the owner (rolling only)
-    std::vector<Index> incoming_row;   ///< size N+1: pairs where particle j is `other`
-    std::vector<Index> incoming_pair;  ///< pair indices, ascending
+
+    std::vector<Vec3> force_sum;   ///< per particle: this step's pair force
+    std::vector<Vec3> torque_sum;  ///< per particle: this step's pair torque (friction only)
+    std::vector<Index> external_begin;     ///< per force block: its first `external` slot (size blocks+1)
+    std::vector<PairForce> external;       ///< block-crossing pairs, in pair order
+    std::vector<Vec3> external_rolling;    ///< their rolling moment on the owner (rolling only)
+    std::vector<Index> incoming_row;       ///< size N+1: block-crossing pairs where particle j is `other`
+    std::vector<Index> incoming_external;  ///< their `external` slots, ascending
 
     std::size_t size() const { return other.size(); }
 };

@@ -9,6 +9,14 @@
 
 namespace rubble {
 
+/// What the contact kernels read of a sphere besides its motion, packed so that a pair loads it at once.
+struct SphereConstants {
+    double r;      ///< radius (a copy of Particles::r)
+    double kr;     ///< bulk modulus * radius, what the DES stiffness rule mixes
+    double inv_m;  ///< 1 / mass
+};
+static_assert(sizeof(SphereConstants) == 3 * sizeof(double));
+
 struct Particles {
     std::vector<Vec3> x;          ///< centre position at step n
     std::vector<Vec3> v;          ///< velocity at n - 1/2 (leapfrog)
@@ -16,9 +24,8 @@ struct Particles {
     std::vector<Vec3> x_build;    ///< position at the last broad-phase rebuild (Verlet trigger)
     std::vector<double> r;        ///< radius
     std::vector<double> m;        ///< mass
-    std::vector<double> inv_m;    ///< 1 / mass
     std::vector<double> inv_inertia;  ///< 1 / (2/5 m r^2) (rotation only)
-    std::vector<double> kr;       ///< bulk modulus * radius, what the DES stiffness rule mixes
+    std::vector<SphereConstants> constants;  ///< (r, K r, 1/m)
     std::vector<std::uint16_t> material;
     std::vector<Index> id;        ///< stable identifier, 0..N-1 at creation
 
