@@ -1,5 +1,5 @@
 // BroadPhase::rebuild: cell sort + permutation, pair and wall candidate lists, history remap by
-// (id_i, id_j) and (id, primitive), incoming CSR for the gather.
+// (id_i, id_j) and (id, primitive), hand-over slots and incoming CSR of block-crossing pairs.
 #include "rubble/engine/search/broad_phase.hpp"
 
 #include <tbb/parallel_for.h>

@@ -1,6 +1,6 @@
 // Persistent contact candidates from the broad phase, in CSR form by owner slot, with the
-// tangential-spring history (Eq. 15) and per-contact results that particles gather in a fixed
-// order. History is carried across rebuilds by stable ids.
+// tangential-spring history (Eq. 15), the per-particle force sums of the fixed force blocks and the
+// hand-over slots of block-crossing pairs. History is carried across rebuilds by stable ids.
 #pragma once
 
 #include "rubble/engine/types.hpp"

@@ -1,6 +1,7 @@
-// The two per-step DEM passes. Pass 1 (pairs): the force of each particle–particle contact,
-// written per contact. Pass 2 (particles): wall contacts, gather of the pair forces through the
-// CSR in a fixed order (no atomics), gravity and the leapfrog update (Eq. 12). Both are templates
+// The two per-step DEM passes. Pass 1 (pairs): the force of each particle–particle contact, summed
+// in contact order per fixed particle block, block-crossing shares handed over per contact. Pass 2
+// (particles): wall contacts, the block sum plus the handed-over shares through the CSR in a fixed
+// order (no atomics), gravity and the leapfrog update (Eq. 12). Both are templates
 // over the contact law's optional terms, so a scene without friction or rolling pays for neither.
 #pragma once
 

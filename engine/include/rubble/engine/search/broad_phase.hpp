@@ -1,6 +1,6 @@
 // Verlet-list broad phase: on rebuild, re-sort particles by cell, rebuild the particle–particle
 // half list (CellGrid) and the particle–wall candidate list, carry the tangential history over by
-// stable ids, and build the incoming CSR that makes the force gather deterministic.
+// stable ids, and build the hand-over slots and incoming CSR of pairs that cross force blocks.
 #pragma once
 
 #include "rubble/engine/scene.hpp"
