@@ -16,7 +16,7 @@ namespace rubble::dem {
 namespace {
 
 using Slots = std::array<Index, kLanes>;
-constexpr std::size_t kAhead = 8 * kLanes;  // prefetch distance, contacts
+constexpr std::size_t kAhead = 8 * kLanes;  // prefetch distance, contacts (2, 4 and 8 tiles measured the same)
 
 PairPassResult join(PairPassResult a, const PairPassResult& b) {
     if (b.max_overlap_ratio > a.max_overlap_ratio) {

@@ -67,13 +67,9 @@ struct LaneOffsets {
     alignas(64) std::int32_t v[kLanes];
 };
 
-/// Lane l reads base[offset[l]]: one hardware gather where the ISA has one.
+/// Lane l reads base[offset[l]]: one hardware gather with AVX2 (AVX-512 takes gatherTriples' rows).
 inline Lane gatherLanes(const double* base, const LaneOffsets& offset) {
-#if defined(__AVX512F__)
-    if constexpr (kLanes == 8)
-        return Lane(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff,
-                                             _mm256_load_si256(reinterpret_cast<const __m256i*>(offset.v)), base, 8));
-#elif defined(__AVX2__)
+#if defined(__AVX2__) && !defined(__AVX512F__)
     if constexpr (kLanes == 4)
         return Lane(_mm256_mask_i32gather_pd(_mm256_setzero_pd(), base,
                                              _mm_load_si128(reinterpret_cast<const __m128i*>(offset.v)),
