@@ -40,23 +40,37 @@ struct Side {
     V3<Lane> of(const std::vector<SphereConstants>& a) const { return gatherTriples(&a.data()->r, vector); }
 };
 
-// Per-contact history of the tile [k0, k0 + count): lanes past count read zero and are not stored.
+// Per-contact arrays of the tile [k0, k0 + count), one SIMD vector per component: lanes past count
+// read zero and are not stored. Single-precision arrays (DashpotMemory) are widened to double.
 struct Tile {
     std::size_t k0, count;
     LaneMask valid;
-    LaneOffsets vector;
     Tile(std::size_t first, std::size_t n) : k0(first), count(n) {
-        for (int l = 0; l < kLanes; ++l) vector.v[l] = 3 * (static_cast<std::size_t>(l) < n ? l : 0);
         valid = Lane([](auto l) { return static_cast<double>(l); }) < Lane(static_cast<double>(n));
     }
-    Lane load(const std::vector<double>& a) const {
-        Lane v(0.0);
-        stdx::where(valid, v).copy_from(a.data() + k0, stdx::element_aligned);
-        return v;
+    template <class Scalar>
+    Lane load(const std::vector<Scalar>& a) const {
+        if (count == kLanes)
+            return stdx::static_simd_cast<Lane>(stdx::fixed_size_simd<Scalar, kLanes>(a.data() + k0, stdx::element_aligned));
+        return Lane([&](auto l) { return static_cast<std::size_t>(l) < count ? static_cast<double>(a[k0 + l]) : 0.0; });
     }
-    V3<Lane> load(const std::vector<Vec3>& a) const {
-        const V3<Lane> v = gatherTriples(a[k0].data(), vector);
-        return select(valid, v, V3<Lane>{Lane(0.0), Lane(0.0), Lane(0.0)});
+    template <class Scalar>
+    V3<Lane> load(const Columns3<Scalar>& a) const {
+        return {load(a.x), load(a.y), load(a.z)};
+    }
+    template <class Scalar>
+    void store(std::vector<Scalar>& a, const Lane& v) const {
+        if (count == kLanes) {
+            stdx::static_simd_cast<stdx::fixed_size_simd<Scalar, kLanes>>(v).copy_to(a.data() + k0, stdx::element_aligned);
+            return;
+        }
+        for (std::size_t l = 0; l < count; ++l) a[k0 + l] = static_cast<Scalar>(v[static_cast<int>(l)]);
+    }
+    template <class Scalar>
+    void store(Columns3<Scalar>& a, const V3<Lane>& v) const {
+        store(a.x, v.x);
+        store(a.y, v.y);
+        store(a.z, v.z);
     }
 };
 
@@ -146,9 +160,9 @@ template <bool Friction, bool Rolling>
         wj = b.of(p.w);
         vrel = vrel - cross(ri * wi + rj * wj, n);
         shear = tile.load(pc.shear);
-        tangential_damping = tile.load(pc.tangential_damping_prev);
+        tangential_damping = tile.load(pc.dashpots.tangential);
     }
-    Lane normal_damping = tile.load(pc.damping_force_prev);
+    Lane normal_damping = tile.load(pc.dashpots.normal);
     const ContactForce<Lane> c = contactForce<Friction>(law, kn, mk, delta, touching, n, vrel, dt, normal_damping,
                                                         shear, tangential_damping, diss);
     V3<Lane> torque_arm{}, rolling{};
@@ -167,11 +181,13 @@ template <bool Friction, bool Rolling>
                 acc.worst_b = p.id[other[l]];
             }
 
-    const Spilled force(c.force), arm(torque_arm), spring(shear), tangential(tangential_damping), moment(rolling);
-    alignas(64) double normal[kLanes];
-    normal_damping.copy_to(normal, stdx::vector_aligned);
+    tile.store(pc.dashpots.normal, normal_damping);
+    if constexpr (Friction) {
+        tile.store(pc.dashpots.tangential, tangential_damping);
+        tile.store(pc.shear, shear);
+    }
+    const Spilled force(c.force), arm(torque_arm), moment(rolling);
     for (std::size_t l = 0; l < count; ++l) {
-        const std::size_t k = k0 + l;
         const Index i = owner[l], j = other[l];
         const Vec3 f = force[l];
         pc.force_sum[i] += f;
@@ -185,11 +201,6 @@ template <bool Friction, bool Rolling>
             pc.external[external] = {f, arm[l]};
             if constexpr (Rolling) pc.external_rolling[external] = moment[l];
             ++external;
-        }
-        pc.damping_force_prev[k] = normal[l];
-        if constexpr (Friction) {
-            pc.shear[k] = spring[l];
-            pc.tangential_damping_prev[k] = tangential[l];
         }
     }
 }

@@ -81,9 +81,8 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
                         }
                     }
                     const bool touching = delta > 0.0 && !duplicate;
-                    if (!touching && wc.damping_force_prev[k] == 0.0 &&
-                        (!Friction || wc.tangential_damping_prev[k] == Vec3::Zero())) {  // open, nothing to settle
-                        if constexpr (Friction) wc.shear[k].setZero();
+                    if (!touching && !wc.dashpots.holdsForce(k)) {  // open, nothing to settle
+                        if constexpr (Friction) wc.shear.set(k, Vec3::Zero());
                         wc.force[k].setZero();
                         continue;
                     }
@@ -96,15 +95,16 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
                     if constexpr (Friction) {
                         vrel = vrel - ri * cross(v3(wi), nv);
                         shear = v3(wc.shear[k]);
-                        tangential_damping = v3(wc.tangential_damping_prev[k]);
+                        tangential_damping = v3(wc.dashpots.tangential[k]);
                     }
+                    double normal_damping = wc.dashpots.normal[k];
                     const ContactForce<double> c = contactForce<Friction>(
-                        law, kn, mi * kn, delta, touching, nv, vrel, dt, wc.damping_force_prev[k], shear,
-                        tangential_damping, diss);
+                        law, kn, mi * kn, delta, touching, nv, vrel, dt, normal_damping, shear, tangential_damping, diss);
+                    wc.dashpots.normal[k] = static_cast<float>(normal_damping);
                     const Vec3 fc = toVec3(c.force);
                     if constexpr (Friction) {
-                        wc.shear[k] = toVec3(shear);
-                        wc.tangential_damping_prev[k] = toVec3(tangential_damping);
+                        wc.shear.set(k, toVec3(shear));
+                        wc.dashpots.tangential.set(k, toVec3(tangential_damping));
                         t -= ri * n.cross(toVec3(c.tangential));
                         if constexpr (Rolling)
                             t += toVec3(rollingMoment(v3(wi), nv, law.rolling_friction, c.fn, ri, dt, diss.rolling));

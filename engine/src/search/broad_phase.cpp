@@ -1,5 +1,5 @@
 // BroadPhase::rebuild: cell sort + permutation, pair and wall candidate lists, history remap by
-// (id_i, id_j) and (id, primitive), hand-over slots and incoming CSR of block-crossing pairs.
+// the bodies' new slots (slot_i, slot_j) and (slot, primitive), hand-over slots and incoming CSR of block-crossing pairs.
 #include "rubble/engine/search/broad_phase.hpp"
 
 #include <tbb/parallel_for.h>
@@ -22,37 +22,37 @@ double largestDiameter(const Particles& p) {
     return p.size() ? 2.0 * *std::max_element(p.r.begin(), p.r.end()) : 1.0;
 }
 
-/// Per-contact history arrays of one contact list (vectors empty when friction is off).
+/// Per-contact history arrays of one contact list (shear and tangential dashpots empty when friction is off).
 struct HistoryArrays {
-    std::vector<Vec3>& shear;
-    std::vector<Vec3>& tangential_damping;
-    std::vector<double>& damping_force_prev;
+    Columns3<double>& shear;
+    DashpotMemory& dashpots;
 
-    bool carries(std::size_t k) const {
-        return damping_force_prev[k] != 0.0 || (!shear.empty() && (shear[k] != Vec3::Zero() || tangential_damping[k] != Vec3::Zero()));
-    }
+    bool carries(std::size_t k) const { return dashpots.holdsForce(k) || (!shear.empty() && !shear.isZero(k)); }
     SavedHistory save(Index b, std::size_t k, bool flip) const {
+        SavedHistory h{Vec3::Zero(), b, dashpots.normal[k], Eigen::Vector3f::Zero()};
+        if (shear.empty()) return h;
         const double sign = flip ? -1.0 : 1.0;
-        const bool f = !shear.empty();
-        return {b, f ? Vec3(sign * shear[k]) : Vec3::Zero(), f ? Vec3(sign * tangential_damping[k]) : Vec3::Zero(),
-                damping_force_prev[k]};
+        h.shear = sign * shear[k];
+        h.tangential_damping = (sign * dashpots.tangential[k]).cast<float>();
+        return h;
     }
     void resize(std::size_t n, bool friction) {
-        resizeWithHeadroom(damping_force_prev, n);
-        resizeWithHeadroom(shear, friction ? n : 0);
-        resizeWithHeadroom(tangential_damping, friction ? n : 0);
+        resizeWithHeadroom(dashpots.normal, n);
+        for (auto* v : {&shear.x, &shear.y, &shear.z}) resizeWithHeadroom(*v, friction ? n : 0);
+        auto& t = dashpots.tangential;
+        for (auto* v : {&t.x, &t.y, &t.z}) resizeWithHeadroom(*v, friction ? n : 0);
     }
     /// Fills contact k from a saved history (or clears it), flipping vectors to the other view.
     void load(std::size_t k, const SavedHistory* h, bool flip) {
-        const double sign = flip ? -1.0 : 1.0;
-        damping_force_prev[k] = h ? h->damping_force_prev : 0.0;
+        dashpots.normal[k] = h ? h->normal_damping : 0.0f;
         if (shear.empty()) return;
-        shear[k] = h ? Vec3(sign * h->shear) : Vec3::Zero();
-        tangential_damping[k] = h ? Vec3(sign * h->tangential_damping) : Vec3::Zero();
+        const double sign = flip ? -1.0 : 1.0;
+        shear.set(k, h ? Vec3(sign * h->shear) : Vec3::Zero());
+        dashpots.tangential.set(k, h ? Vec3(sign * h->tangential_damping.cast<double>()) : Vec3::Zero());
     }
 };
 
-/// Saved histories as a CSR by the first body's stable id, placed by counting (no sort) into
+/// Saved histories as a CSR by the first body's (new) slot, placed by counting (no sort) into
 /// buffers that live as long as the broad phase, so rebuilds do not fault in fresh pages.
 class HistoryStore {
 public:
@@ -93,26 +93,31 @@ void BroadPhase::rebuild(Scene& scene) {
     const bool friction = p.rotating();
     const std::size_t n = p.size();
 
-    // 1. Save the history of contacts that carry some, by stable id.
-    HistoryArrays pair_arrays{pc.shear, pc.tangential_damping_prev, pc.damping_force_prev};
-    HistoryArrays wall_arrays{wc.shear, wc.tangential_damping_prev, wc.damping_force_prev};
+    // 1. The new storage order (by cell, for locality); order[new] = old slot.
+    const std::vector<Index> order = grid_.cellOrder(p.x, p.id);
+    new_slot_.resize(n);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t s) { new_slot_[order[s]] = static_cast<Index>(s); });
+
+    // 2. Save the history of contacts that carry some, filed by the new slots of their bodies:
+    //    between rebuilds particles barely move, so the store is written and read almost in order.
+    HistoryArrays pair_arrays{pc.shear, pc.dashpots};
+    HistoryArrays wall_arrays{wc.shear, wc.dashpots};
     HistoryStore pair_hist(history_row_[0], history_[0]), wall_hist(history_row_[1], history_[1]);
     pair_hist.build(n, pair_arrays, [&](auto&& visit) {
         for (std::size_t i = 0; i + 1 < pc.row.size(); ++i)
             for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
                 if (!pair_arrays.carries(k)) continue;
-                const Index a = p.id[i], b = p.id[pc.other[k]];
+                const Index a = new_slot_[i], b = new_slot_[pc.other[k]];
                 visit(std::min(a, b), std::max(a, b), k, a > b);
             }
     });
     wall_hist.build(n, wall_arrays, [&](auto&& visit) {
         for (std::size_t i = 0; i + 1 < wc.row.size(); ++i)
             for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k)
-                if (wall_arrays.carries(k)) visit(p.id[i], wc.primitive[k], k, false);
+                if (wall_arrays.carries(k)) visit(new_slot_[i], wc.primitive[k], k, false);
     });
 
-    // 2. Re-sort particles by cell for locality, bin them, sweep for pairs.
-    const std::vector<Index> order = grid_.cellOrder(p.x, p.id);
+    // 3. Re-sort, bin, sweep for pairs.
     p.permute(order);
     grid_.build(p.x);
     grid_.findPairs(p.x, p.r, skin_, pc.row, pc.other);
@@ -121,15 +126,15 @@ void BroadPhase::rebuild(Scene& scene) {
 
     resizeWithHeadroom(pc.owner, np);
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
-        const Index a = p.id[i];
+        const Index a = static_cast<Index>(i);
         for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
-            const Index j = pc.other[k], b = p.id[j];
-            pc.owner[k] = static_cast<Index>(i);
+            const Index b = pc.other[k];
+            pc.owner[k] = a;
             pair_arrays.load(k, pair_hist.find(std::min(a, b), std::max(a, b)), a > b);
         }
     });
 
-    // 3. Force blocks: pairs whose other side lies outside the owner's block get an `external` slot
+    // 4. Force blocks: pairs whose other side lies outside the owner's block get an `external` slot
     //    (in pair order); the incoming CSR lists, for particle j, those where it is `other`.
     const std::size_t blocks = (n + kForceBlock - 1) / kForceBlock;
     const auto crosses = [&](std::size_t k) { return pc.other[k] / kForceBlock != pc.owner[k] / kForceBlock; };
@@ -155,7 +160,7 @@ void BroadPhase::rebuild(Scene& scene) {
     pc.force_sum.resize(n);
     pc.torque_sum.resize(friction ? n : 0);
 
-    // 4. Particle–wall candidates within r + skin of each primitive.
+    // 5. Particle–wall candidates within r + skin of each primitive.
     const auto& prims = scene.walls.primitives;
     wc.row.assign(n + 1, 0);
     if (!prims.empty()) {
@@ -180,7 +185,7 @@ void BroadPhase::rebuild(Scene& scene) {
     wc.force.assign(nw, Vec3::Zero());
     wall_arrays.resize(nw, friction);
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
-        for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k) wall_arrays.load(k, wall_hist.find(p.id[i], wc.primitive[k]), false);
+        for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k) wall_arrays.load(k, wall_hist.find(static_cast<Index>(i), wc.primitive[k]), false);
     });
 
     p.x_build = p.x;

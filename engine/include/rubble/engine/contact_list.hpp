@@ -1,6 +1,6 @@
 // Persistent contact candidates from the broad phase, in CSR form by owner slot, with the
 // tangential-spring history (Eq. 15), the per-particle force sums of the fixed force blocks and the
-// hand-over slots of block-crossing pairs. History is carried across rebuilds by stable ids.
+// hand-over slots of block-crossing pairs. History is carried across rebuilds (and re-sorts) by the broad phase.
 #pragma once
 
 #include "rubble/engine/types.hpp"
@@ -20,14 +20,39 @@ struct PairForce {
     Vec3 torque_arm = Vec3::Zero();  ///< n x F_t: torque on i is -r_i * this, on j is -r_j * this
 };
 
+/// Per-contact 3-vectors stored one array per component, so that a run of contacts loads and
+/// stores as three SIMD vectors. Empty when the quantity is not needed (friction off).
+template <class Scalar>
+struct Columns3 {
+    std::vector<Scalar> x, y, z;
+
+    bool empty() const { return x.empty(); }
+    Vec3 operator[](std::size_t k) const { return {x[k], y[k], z[k]}; }
+    bool isZero(std::size_t k) const { return x[k] == Scalar(0) && y[k] == Scalar(0) && z[k] == Scalar(0); }
+    void set(std::size_t k, const Vec3& v) {
+        x[k] = static_cast<Scalar>(v.x());
+        y[k] = static_cast<Scalar>(v.y());
+        z[k] = static_cast<Scalar>(v.z());
+    }
+};
+
+/// Dashpot forces of the last step, normal and tangential (owner's view). Only the energy ledger
+/// reads them (it counts a dashpot's work as (f_prev + f) / 2 . displacement), so single precision
+/// suffices: 16 bytes per contact instead of 32.
+struct DashpotMemory {
+    std::vector<float> normal;
+    Columns3<float> tangential;  ///< friction only
+
+    bool holdsForce(std::size_t k) const { return normal[k] != 0.0f || (!tangential.empty() && !tangential.isZero(k)); }
+};
+
 /// Particle–particle half list: pair k joins owner i (row i) and other[k]; each pair once.
 struct PairContacts {
     std::vector<Index> row;      ///< size N+1: pairs of owner i are [row[i], row[i+1])
     std::vector<Index> owner;    ///< owner slot of each pair (the flat force loop reads it)
     std::vector<Index> other;    ///< other particle's slot
-    std::vector<Vec3> shear;     ///< tangential spring, owner's view (friction only)
-    std::vector<double> damping_force_prev;  ///< normal dashpot force of the last step (energy)
-    std::vector<Vec3> tangential_damping_prev;  ///< tangential dashpot force of the last step (friction only)
+    Columns3<double> shear;      ///< tangential spring, owner's view (friction only)
+    DashpotMemory dashpots;
 
     std::vector<Vec3> force_sum;   ///< per particle: this step's pair force
     std::vector<Vec3> torque_sum;  ///< per particle: this step's pair torque (friction only)
@@ -44,9 +69,8 @@ struct PairContacts {
 struct WallContacts {
     std::vector<Index> row;        ///< size N+1
     std::vector<Index> primitive;  ///< wall primitive index
-    std::vector<Vec3> shear;       ///< tangential spring (friction only)
-    std::vector<double> damping_force_prev;
-    std::vector<Vec3> tangential_damping_prev;  ///< friction only
+    Columns3<double> shear;        ///< tangential spring (friction only)
+    DashpotMemory dashpots;
     std::vector<Vec3> force;       ///< force on the particle this step
 
     std::size_t size() const { return primitive.size(); }

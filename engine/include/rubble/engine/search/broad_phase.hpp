@@ -1,6 +1,6 @@
 // Verlet-list broad phase: on rebuild, re-sort particles by cell, rebuild the particle–particle
 // half list (CellGrid) and the particle–wall candidate list, carry the tangential history over by
-// stable ids, and build the hand-over slots and incoming CSR of pairs that cross force blocks.
+// the re-sort's slot map, and build the hand-over slots and incoming CSR of pairs that cross force blocks.
 #pragma once
 
 #include "rubble/engine/scene.hpp"
@@ -8,13 +8,13 @@
 
 namespace rubble {
 
-/// History of one contact, filed under the stable id of its first body; b is the other body's id
-/// (or a wall primitive's index); vectors are in the view of the first body.
+/// History of one contact, filed under the new slot of its first body; b is the other body's new
+/// slot (or a wall primitive's index); vectors are in the view of the first body.
 struct SavedHistory {
-    Index b;
     Vec3 shear;
-    Vec3 tangential_damping;
-    double damping_force_prev;
+    Index b;
+    float normal_damping;                     ///< DashpotMemory's, single precision
+    Eigen::Vector3f tangential_damping;
 };
 
 class BroadPhase {
@@ -33,8 +33,10 @@ public:
 private:
     double skin_;
     CellGrid grid_;
-    /// Saved contact histories (pairs, walls) as CSR by stable id; kept between rebuilds.
+    /// Saved contact histories (pairs, walls) as CSR by the first body's new slot, and the map
+    /// old slot -> new slot of the re-sort; kept between rebuilds (no fresh pages).
     std::vector<Index> history_row_[2];
+    std::vector<Index> new_slot_;
     std::vector<SavedHistory> history_[2];
 };
 
