@@ -2,9 +2,11 @@
 // the bodies' new slots (slot_i, slot_j) and (slot, primitive), hand-over slots and incoming CSR of block-crossing pairs.
 #include "rubble/engine/search/broad_phase.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 
 namespace rubble {
 
@@ -56,18 +58,31 @@ struct HistoryArrays {
 /// buffers that live as long as the broad phase, so rebuilds do not fault in fresh pages.
 class HistoryStore {
 public:
-    HistoryStore(std::vector<Index>& row, std::vector<SavedHistory>& entries) : row_(row), entries_(entries) {}
-    /// Two passes over the contacts: `each(visit)` calls visit(a, b, k, flip) for every contact k
-    /// that carries history (held in `arrays`), a being the smaller id.
+    HistoryStore(std::vector<Index>& row, std::vector<SavedHistory>& entries, std::vector<Index>& fill)
+        : row_(row), entries_(entries), fill_(fill) {}
+    /// Two parallel passes over the owners: `each(i, visit)` calls visit(a, b, k, flip) for every
+    /// contact k of owner slot i that carries history (held in `arrays`), a being the smaller slot.
+    /// Entries land in their row in any order; find() matches the unique (a, b), so the result
+    /// does not depend on it.
     template <class Each>
-    void build(std::size_t ids, const HistoryArrays& arrays, Each&& each) {
-        row_.assign(ids + 1, 0);
-        each([&](Index a, Index, std::size_t, bool) { ++row_[a + 1]; });
-        for (std::size_t a = 0; a < ids; ++a) row_[a + 1] += row_[a];
-        entries_.resize(row_[ids]);
-        std::vector<Index>& fill = scratch_;
-        fill.assign(row_.begin(), row_.end() - 1);
-        each([&](Index a, Index b, std::size_t k, bool flip) { entries_[fill[a]++] = arrays.save(b, k, flip); });
+    void build(std::size_t slots, std::size_t owners, const HistoryArrays& arrays, Each&& each) {
+        row_.assign(slots + 1, 0);
+        const auto owner_range = tbb::blocked_range<std::size_t>(0, owners, 4096);
+        tbb::parallel_for(owner_range, [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i)
+                each(i, [&](Index a, Index, std::size_t, bool) {
+                    std::atomic_ref<Index>(row_[a + 1]).fetch_add(1, std::memory_order_relaxed);
+                });
+        });
+        for (std::size_t a = 0; a < slots; ++a) row_[a + 1] += row_[a];
+        entries_.resize(row_[slots]);
+        fill_.assign(row_.begin(), row_.end() - 1);
+        tbb::parallel_for(owner_range, [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i)
+                each(i, [&](Index a, Index b, std::size_t k, bool flip) {
+                    entries_[std::atomic_ref<Index>(fill_[a]).fetch_add(1, std::memory_order_relaxed)] = arrays.save(b, k, flip);
+                });
+        });
     }
     const SavedHistory* find(Index a, Index b) const {
         for (Index k = row_[a]; k < row_[a + 1]; ++k)
@@ -78,7 +93,7 @@ public:
 private:
     std::vector<Index>& row_;
     std::vector<SavedHistory>& entries_;
-    std::vector<Index> scratch_;
+    std::vector<Index>& fill_;
 };
 
 }  // namespace
@@ -102,19 +117,17 @@ void BroadPhase::rebuild(Scene& scene) {
     //    between rebuilds particles barely move, so the store is written and read almost in order.
     HistoryArrays pair_arrays{pc.shear, pc.dashpots};
     HistoryArrays wall_arrays{wc.shear, wc.dashpots};
-    HistoryStore pair_hist(history_row_[0], history_[0]), wall_hist(history_row_[1], history_[1]);
-    pair_hist.build(n, pair_arrays, [&](auto&& visit) {
-        for (std::size_t i = 0; i + 1 < pc.row.size(); ++i)
-            for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
-                if (!pair_arrays.carries(k)) continue;
-                const Index a = new_slot_[i], b = new_slot_[pc.other[k]];
-                visit(std::min(a, b), std::max(a, b), k, a > b);
-            }
+    HistoryStore pair_hist(history_row_[0], history_[0], history_fill_), wall_hist(history_row_[1], history_[1], history_fill_);
+    pair_hist.build(n, pc.row.empty() ? 0 : n, pair_arrays, [&](std::size_t i, auto&& visit) {
+        for (Index k = pc.row[i]; k < pc.row[i + 1]; ++k) {
+            if (!pair_arrays.carries(k)) continue;
+            const Index a = new_slot_[i], b = new_slot_[pc.other[k]];
+            visit(std::min(a, b), std::max(a, b), k, a > b);
+        }
     });
-    wall_hist.build(n, wall_arrays, [&](auto&& visit) {
-        for (std::size_t i = 0; i + 1 < wc.row.size(); ++i)
-            for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k)
-                if (wall_arrays.carries(k)) visit(new_slot_[i], wc.primitive[k], k, false);
+    wall_hist.build(n, wc.row.empty() ? 0 : n, wall_arrays, [&](std::size_t i, auto&& visit) {
+        for (Index k = wc.row[i]; k < wc.row[i + 1]; ++k)
+            if (wall_arrays.carries(k)) visit(new_slot_[i], wc.primitive[k], k, false);
     });
 
     // 3. Re-sort, bin, sweep for pairs.
@@ -138,25 +151,40 @@ void BroadPhase::rebuild(Scene& scene) {
     //    (in pair order); the incoming CSR lists, for particle j, those where it is `other`.
     const std::size_t blocks = (n + kForceBlock - 1) / kForceBlock;
     const auto crosses = [&](std::size_t k) { return pc.other[k] / kForceBlock != pc.owner[k] / kForceBlock; };
+    const auto contactsOf = [&](std::size_t b) {
+        return std::pair<std::size_t, std::size_t>(pc.row[b * kForceBlock], pc.row[std::min(n, (b + 1) * kForceBlock)]);
+    };
     pc.external_begin.assign(blocks + 1, 0);
     pc.incoming_row.assign(n + 1, 0);
-    for (std::size_t k = 0; k < np; ++k)
-        if (crosses(k)) {
-            ++pc.external_begin[pc.owner[k] / kForceBlock + 1];
-            ++pc.incoming_row[pc.other[k] + 1];
-        }
+    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+        const auto [k0, k1] = contactsOf(b);
+        Index crossing = 0;
+        for (std::size_t k = k0; k < k1; ++k)
+            if (crosses(k)) {
+                ++crossing;
+                std::atomic_ref<Index>(pc.incoming_row[pc.other[k] + 1]).fetch_add(1, std::memory_order_relaxed);
+            }
+        pc.external_begin[b + 1] = crossing;
+    });
     for (std::size_t b = 0; b < blocks; ++b) pc.external_begin[b + 1] += pc.external_begin[b];
     for (std::size_t j = 0; j < n; ++j) pc.incoming_row[j + 1] += pc.incoming_row[j];
     const std::size_t ne = pc.incoming_row[n];
     resizeWithHeadroom(pc.external, ne);  // every slot is written by the next force pass
     resizeWithHeadroom(pc.external_rolling, scene.contact_table.anyRollingFriction() && friction ? ne : 0);
     resizeWithHeadroom(pc.incoming_external, ne);
-    {
-        std::vector<Index> fill(pc.incoming_row.begin(), pc.incoming_row.end() - 1);
-        Index e = 0;
-        for (std::size_t k = 0; k < np; ++k)
-            if (crosses(k)) pc.incoming_external[fill[pc.other[k]]++] = e++;
-    }
+    history_fill_.assign(pc.incoming_row.begin(), pc.incoming_row.end() - 1);
+    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+        const auto [k0, k1] = contactsOf(b);
+        Index e = pc.external_begin[b];
+        for (std::size_t k = k0; k < k1; ++k)
+            if (crosses(k))
+                pc.incoming_external[std::atomic_ref<Index>(history_fill_[pc.other[k]]).fetch_add(1, std::memory_order_relaxed)] = e++;
+    });
+    // Each particle gathers its incoming slots in ascending order, whatever order they were filed in.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t j = r.begin(); j != r.end(); ++j)
+            std::sort(pc.incoming_external.begin() + pc.incoming_row[j], pc.incoming_external.begin() + pc.incoming_row[j + 1]);
+    });
     pc.force_sum.resize(n);
     pc.torque_sum.resize(friction ? n : 0);
 
