@@ -3,7 +3,7 @@ file(GLOB RUBBLE_BENCH_SOURCES CONFIGURE_DEPENDS *.cpp)
 foreach(src ${RUBBLE_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE rubble_app rubble_engine rubble_geometry
+  target_link_libraries(${name} PRIVATE rubble_app rubble_engine rubble_geometry rubble_sampling
     benchmark::benchmark TBB::tbb)
 endforeach()
 target_include_directories(study_dt_error PRIVATE ${CMAKE_SOURCE_DIR}/tests/validation)

@@ -247,13 +247,7 @@ LoadedScene loadScene(const std::filesystem::path& path, const std::vector<std::
     LoadedScene out;
     out.file = path.string();
     if (!std::filesystem::exists(path)) throw SceneError(out.file + ": no such scene file");
-    try {
-        out.resolved = toml::parse_file(out.file);
-    } catch (const toml::parse_error& e) {
-        std::ostringstream msg;
-        msg << out.file << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
-        throw SceneError(msg.str());
-    }
+    out.resolved = readTomlFile(out.file);
     for (const auto& o : overrides) applyOverride(out.resolved, o, out.file);
 
     TableReader root(&out.resolved, "", out.file);

@@ -2,20 +2,21 @@
 #include "rubble/app/toml_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace rubble::app {
 
-namespace {
-std::string fmt(double v) {
+std::string formatNumber(double v) {
     std::ostringstream s;
     s << v;
     return s.str();
 }
 
+namespace {
 std::string rangeText(const Range& r) {
-    std::string lo = r.lo_open ? "> " + fmt(r.lo) : ">= " + fmt(r.lo);
-    std::string hi = r.hi_open ? "< " + fmt(r.hi) : "<= " + fmt(r.hi);
+    std::string lo = r.lo_open ? "> " + formatNumber(r.lo) : ">= " + formatNumber(r.lo);
+    std::string hi = r.hi_open ? "< " + formatNumber(r.hi) : "<= " + formatNumber(r.hi);
     if (std::isinf(r.lo)) return "must be " + hi;
     if (std::isinf(r.hi)) return "must be " + lo;
     return "must be " + lo + " and " + hi;
@@ -204,6 +205,17 @@ void TableReader::finish() const {
     for (const auto& [k, v] : *table_) {
         const std::string key(k.str());
         if (!used_.count(key)) fail(key, describeValue(v), "unknown key");
+    }
+}
+
+toml::table readTomlFile(const std::string& file) {
+    if (!std::filesystem::exists(file)) throw SceneError(file + ": no such file");
+    try {
+        return toml::parse_file(file);
+    } catch (const toml::parse_error& e) {
+        std::ostringstream msg;
+        msg << file << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+        throw SceneError(msg.str());
     }
 }
 

@@ -2,7 +2,7 @@
 // --help, exit codes (0 ok, 2 bad input with one stderr line naming file/key/value, 3 unstable),
 // the run directory (summary.json keys, HDF5/XDMF, resolved scene.toml, no *.tmp left),
 // --quiet, --explain, and bitwise-repeatable state digests across runs and thread counts.
-#include "test_support.hpp"
+#include "cli/cli_support.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -26,42 +26,15 @@ using rubble::test::writeFile;
 namespace {
 
 namespace fs = std::filesystem;
+using rubble::test::contains;
+using rubble::test::expectRefused;
+using rubble::test::quoted;
+using rubble::test::runRubble;
+using Result = rubble::test::CliResult;
 
-const std::string kBinary = RUBBLE_BINARY;
 const std::string kPacking = std::string(RUBBLE_SOURCE_DIR) + "/scenes/packing.toml";
 /// The tiny packing run of every successful case (well under a second).
 const std::string kTiny = "--set particles.count=200 --set simulation.end_time=0.01";
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-struct Result {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-/// Runs `rubble ARGS` in `cwd` with stdout and stderr captured to files there.
-Result rubble(const fs::path& cwd, const std::string& args) {
-    const fs::path out = cwd / "stdout.txt", err = cwd / "stderr.txt";
-    const std::string cmd = "cd " + quoted(cwd.string()) + " && " + quoted(kBinary) + " " + args + " >" +
-                            quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readText(out);
-    r.err = readText(err);
-    return r;
-}
-
-bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
-
-/// Exit 2 and exactly one line on stderr that holds every `needle`.
-void expectRefused(const Result& r, const std::vector<std::string>& needles) {
-    EXPECT_EQ(r.exit_code, 2) << "stderr: " << r.err;
-    ASSERT_FALSE(r.err.empty());
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "stderr should be one line: " << r.err;
-    EXPECT_EQ(r.err.back(), '\n');
-    for (const auto& n : needles) EXPECT_TRUE(contains(r.err, n)) << "stderr lacks '" << n << "': " << r.err;
-}
 
 nlohmann::json summaryOf(const fs::path& run_dir) {
     const std::string text = readText(run_dir / "summary.json");
@@ -71,11 +44,11 @@ nlohmann::json summaryOf(const fs::path& run_dir) {
 
 TEST(CliRun, HelpExitsZero) {
     const fs::path dir = freshFolder();
-    const Result r = rubble(dir, "run --help");
+    const Result r = runRubble(dir, "run --help");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     for (const char* option : {"--set", "--threads", "--out", "--quiet", "--explain"})
         EXPECT_TRUE(contains(r.out, option)) << "help lacks " << option << ":\n" << r.out;
-    const Result top = rubble(dir, "--help");
+    const Result top = runRubble(dir, "--help");
     EXPECT_EQ(top.exit_code, 0) << top.err;
     EXPECT_TRUE(contains(top.out, "run")) << top.out;
 }
@@ -83,42 +56,42 @@ TEST(CliRun, HelpExitsZero) {
 TEST(CliRun, MissingSceneFileExitsTwoNamingTheFile) {
     const fs::path dir = freshFolder();
     const std::string missing = (dir / "no_such_scene.toml").string();
-    const Result r = rubble(dir, "run " + quoted(missing) + " --out " + quoted((dir / "run").string()));
+    const Result r = runRubble(dir, "run " + quoted(missing) + " --out " + quoted((dir / "run").string()));
     expectRefused(r, {missing});
     EXPECT_FALSE(fs::exists(dir / "run"));
 }
 
 TEST(CliRun, UnknownKeyExitsTwoNamingTheKey) {
     const fs::path dir = freshFolder();
-    const Result r = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set simulation.endtime=0.01 --out " +
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set simulation.endtime=0.01 --out " +
                                      quoted((dir / "run").string()));
     expectRefused(r, {kPacking, "simulation.endtime", "0.01"});
 }
 
 TEST(CliRun, NegativeDiameterExitsTwoNamingTheKey) {
     const fs::path dir = freshFolder();
-    const Result r = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set particles.d_min=-0.01 --out " +
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set particles.d_min=-0.01 --out " +
                                      quoted((dir / "run").string()));
     expectRefused(r, {kPacking, "particles.d_min", "-0.01"});
 }
 
 TEST(CliRun, ZeroYoungModulusExitsTwoNamingTheKey) {
     const fs::path dir = freshFolder();
-    const Result r = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set particles.young=0 --out " +
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set particles.young=0 --out " +
                                      quoted((dir / "run").string()));
     expectRefused(r, {kPacking, "particles.young", "= 0"});
 }
 
 TEST(CliRun, PoissonRatioOneHalfExitsTwoNamingTheKey) {
     const fs::path dir = freshFolder();
-    const Result r = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set particles.poisson=0.5 --out " +
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set particles.poisson=0.5 --out " +
                                      quoted((dir / "run").string()));
     expectRefused(r, {kPacking, "particles.poisson", "0.5"});
 }
 
 TEST(CliRun, FixedStepAboveTheCriticalStepExitsTwoQuotingIt) {
     const fs::path dir = freshFolder();
-    const Result r = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set simulation.dt=0.001 --out " +
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set simulation.dt=0.001 --out " +
                                      quoted((dir / "run").string()));
     expectRefused(r, {kPacking, "simulation.dt", "critical"});
     // The critical step is quoted as a number, and it is below the requested 1 ms.
@@ -132,7 +105,7 @@ TEST(CliRun, FixedStepAboveTheCriticalStepExitsTwoQuotingIt) {
 
 TEST(CliRun, BadThreadCountExitsTwo) {
     const fs::path dir = freshFolder();
-    const Result r = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --threads 0 --out " + quoted((dir / "run").string()));
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --threads 0 --out " + quoted((dir / "run").string()));
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "--threads")) << r.err;
     EXPECT_FALSE(fs::exists(dir / "run"));
@@ -141,7 +114,7 @@ TEST(CliRun, BadThreadCountExitsTwo) {
 TEST(CliRun, TinyRunWritesTheWholeRunDirectory) {
     const fs::path dir = freshFolder();
     const fs::path run = dir / "run";
-    const Result r = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --threads 2 --out " + quoted(run.string()));
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --threads 2 --out " + quoted(run.string()));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
     EXPECT_FALSE(contains(r.out, "\r")) << "no progress bar when stdout is not a terminal";
@@ -192,9 +165,9 @@ TEST(CliRun, TinyRunWritesTheWholeRunDirectory) {
 
 TEST(CliRun, ResolvedSceneRunsAgainToTheSameState) {
     const fs::path dir = freshFolder();
-    const Result first = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted((dir / "a").string()));
+    const Result first = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted((dir / "a").string()));
     ASSERT_EQ(first.exit_code, 0) << first.err;
-    const Result again = rubble(dir, "run " + quoted((dir / "a" / "scene.toml").string()) + " --quiet --out " +
+    const Result again = runRubble(dir, "run " + quoted((dir / "a" / "scene.toml").string()) + " --quiet --out " +
                                          quoted((dir / "b").string()));
     ASSERT_EQ(again.exit_code, 0) << again.err;
     EXPECT_EQ(summaryOf(dir / "a")["state_digest"], summaryOf(dir / "b")["state_digest"]);
@@ -202,7 +175,7 @@ TEST(CliRun, ResolvedSceneRunsAgainToTheSameState) {
 
 TEST(CliRun, QuietPrintsNothingOnStdout) {
     const fs::path dir = freshFolder();
-    const Result r = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted((dir / "run").string()));
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted((dir / "run").string()));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(r.out.empty()) << "stdout: " << r.out;
     EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));
@@ -210,28 +183,28 @@ TEST(CliRun, QuietPrintsNothingOnStdout) {
 
 TEST(CliRun, ExplainPrintsThePipelineWithoutWritingARunDirectory) {
     const fs::path dir = freshFolder();
-    const Result r = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --explain --out " + quoted((dir / "run").string()));
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --explain --out " + quoted((dir / "run").string()));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "pipeline")) << r.out;
     EXPECT_TRUE(contains(r.out, "BroadPhase")) << r.out;
     EXPECT_TRUE(contains(r.out, "critical")) << r.out;
     EXPECT_FALSE(fs::exists(dir / "run"));
     // Nor the default run directory.
-    const Result no_out = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --explain");
+    const Result no_out = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --explain");
     ASSERT_EQ(no_out.exit_code, 0) << no_out.err;
     EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 TEST(CliRun, SameSceneTwiceGivesTheSameStateDigest) {
     const fs::path dir = freshFolder();
-    const Result a = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted((dir / "a").string()));
-    const Result b = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted((dir / "b").string()));
+    const Result a = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted((dir / "a").string()));
+    const Result b = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted((dir / "b").string()));
     ASSERT_EQ(a.exit_code, 0) << a.err;
     ASSERT_EQ(b.exit_code, 0) << b.err;
     const auto da = summaryOf(dir / "a")["state_digest"], db = summaryOf(dir / "b")["state_digest"];
     EXPECT_EQ(da, db);
     // The digest sees the state: another seed gives another one.
-    const Result c = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set particles.seed=2 --quiet --out " +
+    const Result c = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --set particles.seed=2 --quiet --out " +
                                      quoted((dir / "c").string()));
     ASSERT_EQ(c.exit_code, 0) << c.err;
     EXPECT_NE(summaryOf(dir / "c")["state_digest"], da);
@@ -239,9 +212,9 @@ TEST(CliRun, SameSceneTwiceGivesTheSameStateDigest) {
 
 TEST(CliRun, OneAndTwoThreadsGiveTheSameStateDigest) {
     const fs::path dir = freshFolder();
-    const Result one = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --threads 1 --quiet --out " +
+    const Result one = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --threads 1 --quiet --out " +
                                        quoted((dir / "t1").string()));
-    const Result two = rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --threads 2 --quiet --out " +
+    const Result two = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --threads 2 --quiet --out " +
                                        quoted((dir / "t2").string()));
     ASSERT_EQ(one.exit_code, 0) << one.err;
     ASSERT_EQ(two.exit_code, 0) << two.err;
@@ -258,7 +231,7 @@ TEST(CliRun, UnstableRunExitsThreeAfterWritingTheSummary) {
     const fs::path scene = dir / "overlap.toml";
     std::ofstream(scene) << "[simulation]\nend_time = 0.01\n[particles]\nsource = \"list\"\n"
                             "positions = [[0.0, 0.0, 0.1], [0.012, 0.0, 0.1]]\nradii = [0.01, 0.01]\n";
-    const Result r = rubble(dir, "run " + quoted(scene.string()) + " --quiet --out " + quoted((dir / "run").string()));
+    const Result r = runRubble(dir, "run " + quoted(scene.string()) + " --quiet --out " + quoted((dir / "run").string()));
     EXPECT_EQ(r.exit_code, 3) << r.err;
     EXPECT_TRUE(contains(r.err, "unstable")) << r.err;
     EXPECT_TRUE(contains(r.err, "overlap")) << r.err;
@@ -273,7 +246,7 @@ TEST(CliRun, UnstableRunExitsThreeAfterWritingTheSummary) {
 TEST(CliRun, RunPlotRendersEnergyAndWallForces) {
     const fs::path dir = freshFolder();
     const fs::path run = dir / "run";
-    ASSERT_EQ(rubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted(run.string())).exit_code, 0);
+    ASSERT_EQ(runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --quiet --out " + quoted(run.string())).exit_code, 0);
     const std::string cmd = quoted(RUBBLE_PLOT_PYTHON) + " " + quoted(std::string(RUBBLE_SOURCE_DIR) + "/scripts/plots/plot_run.py") +
                             " " + quoted(run.string()) + " > " + quoted((dir / "plot.txt").string()) + " 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "plot.txt");

@@ -56,6 +56,12 @@ private:
     std::set<std::string> used_;
 };
 
+/// Parses a TOML file; a missing file or a syntax error is a SceneError naming the file (and line:column).
+toml::table readTomlFile(const std::string& file);
+
+/// A number as messages show it (shortest default stream form: 12, 0.05, 1e-06).
+std::string formatNumber(double v);
+
 /// TOML rendering of a node's value for messages.
 std::string describeValue(const toml::node& node);
 

@@ -1,0 +1,23 @@
+// One `rubble` subcommand: its CLI11 parser and what it does once parsed (returns the exit code).
+// Bad input is thrown as SceneError (exit 2); main() turns exceptions into exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace rubble::app {
+
+struct Subcommand {
+    CLI::App* cli;
+    std::function<int()> execute;
+};
+
+Subcommand addRunCommand(CLI::App& app);      ///< rubble run SCENE.toml ...
+Subcommand addSampleCommand(CLI::App& app);   ///< rubble sample --method ... --n N ...
+Subcommand addAnalyzeCommand(CLI::App& app);  ///< rubble analyze RESULTS [--out DIR]
+
+/// Whether progress output goes to stdout: a terminal, and not --quiet.
+bool showProgress(bool quiet);
+
+}  // namespace rubble::app

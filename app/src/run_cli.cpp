@@ -1,0 +1,65 @@
+// `rubble run SCENE.toml [--set key=value]... [--threads N] [--out DIR] [--quiet] [--explain]`.
+#include "rubble/app/run_command.hpp"
+#include "rubble/app/scene_error.hpp"
+#include "rubble/app/subcommand.hpp"
+#include "rubble/engine/simulation.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+
+namespace rubble::app {
+
+bool showProgress(bool quiet) { return !quiet && isatty(STDOUT_FILENO); }
+
+namespace {
+
+struct RunArguments {
+    std::string scene_path;
+    std::vector<std::string> overrides;
+    RunOptions options;
+    std::string out_dir;
+    bool quiet = false;
+};
+
+int runCommand(RunArguments& a) {
+    try {
+        LoadedScene loaded = loadScene(a.scene_path, a.overrides);
+        a.options.out_dir = a.out_dir.empty() ? std::filesystem::path("out") / loaded.scene.name
+                                              : std::filesystem::path(a.out_dir);
+        a.options.progress = showProgress(a.quiet);
+        const auto summary = runScene(loaded, a.options);
+        if (a.options.explain) return 0;
+        if (!a.quiet) {
+            std::cout << "rubble run: " << summary["particles"] << " particles, " << summary["steps"] << " steps in "
+                      << summary["wall_seconds"].get<double>() << " s ("
+                      << summary["particle_steps_per_second"].get<double>() / 1e6
+                      << " M particle-steps/s), energy balance error " << summary["energy"]["balance_error"].get<double>()
+                      << " -> " << a.options.out_dir.string() << "\n";
+        }
+        if (!summary["stable"].get<bool>()) {
+            std::cerr << "rubble run: unstable: " << summary["instability"].get<std::string>() << "\n";
+            return 3;
+        }
+        return 0;
+    } catch (const SceneRefused& e) {
+        throw SceneError(a.scene_path + ": " + e.what());
+    }
+}
+
+}  // namespace
+
+Subcommand addRunCommand(CLI::App& app) {
+    auto a = std::make_shared<RunArguments>();
+    CLI::App* run = app.add_subcommand("run", "run one scene to a run directory");
+    run->add_option("scene", a->scene_path, "scene file (TOML)")->required();
+    run->add_option("--set", a->overrides, "override a scene key: --set particles.count=5000 (repeatable)");
+    run->add_option("--threads", a->options.threads, "worker threads (default: all)")->check(CLI::Range(1, 1024));
+    run->add_option("--out", a->out_dir, "run directory (default: out/<scene name>)");
+    run->add_flag("--quiet", a->quiet, "no progress output");
+    run->add_flag("--explain", a->options.explain, "print the pipeline and time step, then stop");
+    return {run, [a] { return runCommand(*a); }};
+}
+
+}  // namespace rubble::app
