@@ -18,6 +18,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra)
 if(RUBBLE_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12's AVX-512 intrinsics start from _mm512_undefined_pd(), which -Wmaybe-uninitialized reports
+  # once inlined wherever Eigen's vector code lands (GCC bug 105593, fixed in 13): a false positive in
+  # a system header, so that warning is off for GCC < 13 with -march=native.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 # Release: -O3 without -ffast-math (bitwise reproducibility and NaN detection rely on IEEE semantics);
 # -fno-math-errno only drops the errno branch after each sqrt (same results, ~7 % in the pair kernel).

@@ -9,7 +9,8 @@ target_link_libraries(rubble_engine
   PUBLIC rubble_materials Eigen3::Eigen TBB::tbb
   PRIVATE ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)
 # GCC 12's AVX-512 intrinsics start from _mm512_undefined_pd(), which -Wuninitialized reports once
-# inlined (a false positive, gone in GCC 13); the SIMD contact kernel is the one user.
+# inlined (a false positive, gone in GCC 13; -Wmaybe-uninitialized is handled at the top level); the
+# SIMD contact kernel is the one user.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  set_source_files_properties(src/dem/pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-Wno-uninitialized;-Wno-maybe-uninitialized")
+  set_source_files_properties(src/dem/pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-Wno-uninitialized")
 endif()

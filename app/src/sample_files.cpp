@@ -11,8 +11,16 @@ std::string exact(double v) {
     std::snprintf(buffer, sizeof buffer, "%.17g", v);
     return buffer;
 }
-std::string spreadCells(const sampling::Spread& s) { return "," + exact(s.median) + "," + exact(s.p10) + "," + exact(s.p90); }
-std::string spreadHeader(const std::string& name) { return "," + name + "_median," + name + "_p10," + name + "_p90"; }
+std::string spreadCells(const sampling::Spread& s) {
+    std::string out;
+    for (const double v : {s.median, s.p10, s.p90}) out.append(",").append(exact(v));
+    return out;
+}
+std::string spreadHeader(const std::string& name) {
+    std::string out;
+    for (const char* suffix : {"_median", "_p10", "_p90"}) out.append(",").append(name).append(suffix);
+    return out;
+}
 
 const char* familyName(sampling::Family f) {
     switch (f) {
