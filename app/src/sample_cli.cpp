@@ -19,6 +19,11 @@ namespace rubble::app {
 
 namespace {
 
+/// Bounds that keep a request within memory: n points take 24 n bytes per copy, and the Voronoi
+/// step holds its integration points twice (48 bytes each in three dimensions) while it builds them.
+constexpr long long kMaxPoints = 10'000'000;
+constexpr std::size_t kMaxIntegrationPoints = std::size_t{1} << 26;
+
 struct SampleArguments {
     std::string method = "gf";
     long long n = 134;
@@ -45,6 +50,7 @@ sampling::RandomVector variablesOf(const SampleArguments& a) {
 
 sampling::SampleRequest requestOf(const SampleArguments& a) {
     if (a.n < 2) throw sceneError("sample", "--n", std::to_string(a.n), "needs at least 2 points");
+    if (a.n > kMaxPoints) throw sceneError("sample", "--n", std::to_string(a.n), "at most " + std::to_string(kMaxPoints) + " points");
     sampling::SampleRequest r;
     r.method = sampling::methodFromName(a.method);
     r.n = static_cast<Eigen::Index>(a.n);
@@ -97,7 +103,8 @@ int sampleOnce(const SampleArguments& a) {
 int compare(const SampleArguments& a) {
     if (a.out.empty()) throw sceneError("sample", "--out", "", "--compare needs the folder to write");
     for (long long n : a.n_values)
-        if (n < 2) throw sceneError("sample", "--n-values", std::to_string(n), "needs at least 2 points");
+        if (n < 2 || n > kMaxPoints)
+            throw sceneError("sample", "--n-values", std::to_string(n), "each n must be in [2, " + std::to_string(kMaxPoints) + "]");
     if (a.seeds < 1) throw sceneError("sample", "--seeds", std::to_string(a.seeds), "needs at least 1 seed");
     const sampling::RandomVector x = variablesOf(a);
     const std::filesystem::path dir(a.out);
@@ -159,7 +166,7 @@ Subcommand addSampleCommand(CLI::App& app) {
     c->add_flag("--quiet", a->quiet, "no summary");
     c->add_option("--integration-points", a->integration_points,
                   "points of the Voronoi integration (default 2^21; 2^17 with --compare)")
-        ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
+        ->check(CLI::Range(std::size_t{1}, kMaxIntegrationPoints));
     c->add_option("--voronoi-space", a->space, "standardised | unit-cube (default standardised)")
         ->check(CLI::IsMember({"standardised", "unit-cube"}));
     c->add_option("--probabilities", a->probabilities, "GF's final probabilities: recomputed | kept (default recomputed)")
@@ -172,7 +179,7 @@ Subcommand addSampleCommand(CLI::App& app) {
     c->add_option("--threads", a->threads, "worker threads (default: all)")->check(CLI::Range(1, 1024));
     c->add_flag("--compare", a->compare, "compare every method over --n-values (MCS and LHS over --seeds)");
     c->add_option("--n-values", a->n_values, "n of the comparison (default 16,32,64,128,134,256,512)")->delimiter(',');
-    c->add_option("--seeds", a->seeds, "MCS and LHS draws per n in the comparison (default 50)");
+    c->add_option("--seeds", a->seeds, "MCS and LHS draws per n in the comparison (default 50)")->check(CLI::Range(1, 10000));
     return {c, [a] { return sampleCommand(*a); }};
 }
 

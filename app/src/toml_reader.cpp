@@ -62,6 +62,7 @@ std::optional<double> TableReader::optionalNumber(const std::string& key, Range 
     if (auto f = n->as_floating_point()) v = f->get();
     else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
     else fail(key, describeValue(*n), "must be a number");
+    if (!std::isfinite(v)) fail(key, describeValue(*n), "must be a finite number");
     if (!inRange(v, range)) fail(key, describeValue(*n), rangeText(range));
     return v;
 }
@@ -154,6 +155,7 @@ std::vector<double> TableReader::numberList(const std::string& key, Range range)
         if (auto f = e.as_floating_point()) v = f->get();
         else if (auto i = e.as_integer()) v = static_cast<double>(i->get());
         else fail(key + "[" + std::to_string(k) + "]", describeValue(e), "must be a number");
+        if (!std::isfinite(v)) fail(key + "[" + std::to_string(k) + "]", describeValue(e), "must be a finite number");
         if (!inRange(v, range)) fail(key + "[" + std::to_string(k) + "]", describeValue(e), rangeText(range));
         out.push_back(v);
     }

@@ -42,20 +42,21 @@ Marginal::Marginal(std::string name, Family f, double a, double b) : name_(std::
     switch (f) {
         case Family::uniform:
             if (!(std::isfinite(a) && std::isfinite(b) && b > a))
-                throw std::invalid_argument(name_ + ": uniform needs min < max (got min = " + number(a) +
+                throw std::invalid_argument(name_ + ": uniform needs finite min < max (got min = " + number(a) +
                                             ", max = " + number(b) + ")");
             loc_ = a, scale_ = b;
             break;
         case Family::normal:
             if (!(std::isfinite(a) && std::isfinite(b) && b > 0))
-                throw std::invalid_argument(name_ + ": normal needs sd > 0 (got sd = " + number(b) + ")");
+                throw std::invalid_argument(name_ + ": normal needs a finite mean and sd > 0 (got mean = " + number(a) +
+                                            ", sd = " + number(b) + ")");
             loc_ = a, scale_ = b;
             break;
         case Family::lognormal:
             if (!(std::isfinite(a) && a > 0))
-                throw std::invalid_argument(name_ + ": lognormal needs mean > 0 (got mean = " + number(a) + ")");
+                throw std::invalid_argument(name_ + ": lognormal needs a finite mean > 0 (got mean = " + number(a) + ")");
             if (!(std::isfinite(b) && b > 0))
-                throw std::invalid_argument(name_ + ": lognormal needs CoV > 0 (got cov = " + number(b) + ")");
+                throw std::invalid_argument(name_ + ": lognormal needs a finite CoV > 0 (got cov = " + number(b) + ")");
             scale_ = std::sqrt(std::log1p(b * b));
             loc_ = std::log(a) - 0.5 * scale_ * scale_;
             break;

@@ -82,6 +82,20 @@ TEST(CliSample, RefusesTooFewPoints) {
     expectRefused(runRubble(dir, "sample --method lhs --n 1 --out x.csv"), {"--n", "1"});
 }
 
+TEST(CliSample, RefusesRequestsBeyondMemoryBounds) {
+    const fs::path dir = freshFolder();
+    expectRefused(runRubble(dir, "sample --method lhs --n 100000000000 --out x.csv"), {"--n", "100000000000"});
+    expectRefused(runRubble(dir, "sample --method gf --n 10 --integration-points 4294967296 --out x.csv"),
+                  {"--integration-points"});
+    EXPECT_FALSE(fs::exists(dir / "x.csv"));
+}
+
+TEST(CliSample, RefusesNonFiniteParameters) {
+    const fs::path dir = freshFolder();
+    writeFile(dir / "vars.toml", "[[variables]]\nname = \"z\"\ndistribution = \"normal\"\nmean = inf\nsd = 1.0\n");
+    expectRefused(runRubble(dir, "sample --method mcs --n 10 --variables vars.toml --out x.csv"), {"vars.toml", "variables.0.mean", "finite"});
+}
+
 TEST(CliSample, RefusesAnUnknownMethod) {
     const fs::path dir = freshFolder();
     expectRefused(runRubble(dir, "sample --method halton --n 10 --out x.csv"), {"--method", "halton"});
