@@ -6,6 +6,8 @@
 #include "rubble/app/scene_loader.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <tbb/global_control.h>
 
 #include <filesystem>
@@ -68,8 +70,11 @@ TEST(Momentum, FreeCloudAcrossForceBlocksConservesLinearMomentum) {
     s.settings.end_time = 2000 * s.dt;
     NullSink sink;
     ASSERT_TRUE(sim.run(sink).stable);
-    const std::size_t crossing = s.pairs.incoming_external.size();
+    const std::size_t crossing = s.pairs.external_target.size();
     EXPECT_GT(crossing, 100u);                                       // the block-crossing path is used
+    std::vector<Index> slots(s.pairs.external_target);               // and hands each share to its own slot
+    std::sort(slots.begin(), slots.end());
+    for (std::size_t e = 0; e < slots.size(); ++e) ASSERT_EQ(slots[e], e);
     EXPECT_GT(s.energy.current.dissipated_normal, 0.0);              // and the spheres did collide
     EXPECT_LT((momentum().first - p0).norm(), 1e-12 * scale) << "momentum change " << (momentum().first - p0).transpose();
 }

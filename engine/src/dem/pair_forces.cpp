@@ -198,8 +198,9 @@ template <bool Friction, bool Rolling>
             if constexpr (Friction) pc.torque_sum[j] -= p.r[j] * arm[l];
             if constexpr (Rolling) pc.torque_sum[j] -= moment[l];
         } else {
-            pc.external[external] = {f, arm[l]};
-            if constexpr (Rolling) pc.external_rolling[external] = moment[l];
+            const Index slot = pc.external_target[external];
+            pc.external[slot] = {f, arm[l]};
+            if constexpr (Rolling) pc.external_rolling[slot] = moment[l];
             ++external;
         }
     }

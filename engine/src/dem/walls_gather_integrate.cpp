@@ -123,11 +123,10 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
                 // Pair forces: the block's sums, then block-crossing pairs where this particle is `other`.
                 f += pc.force_sum[i];
                 if constexpr (Friction) t += pc.torque_sum[i];
-                for (Index q = pc.incoming_row[i]; q < pc.incoming_row[i + 1]; ++q) {
-                    const Index e = pc.incoming_external[q];
-                    f -= pc.external[e].force;
-                    if constexpr (Friction) t -= ri * pc.external[e].torque_arm;
-                    if constexpr (Rolling) t -= pc.external_rolling[e];
+                for (Index q = pc.incoming_row[i]; q < pc.incoming_row[i + 1]; ++q) {  // in pair order
+                    f -= pc.external[q].force;
+                    if constexpr (Friction) t -= ri * pc.external[q].torque_arm;
+                    if constexpr (Rolling) t -= pc.external_rolling[q];
                 }
 
                 const Vec3 v_new = vi + (f * p.constants[i].inv_m) * dt;

@@ -171,19 +171,25 @@ void BroadPhase::rebuild(Scene& scene) {
     const std::size_t ne = pc.incoming_row[n];
     resizeWithHeadroom(pc.external, ne);  // every slot is written by the next force pass
     resizeWithHeadroom(pc.external_rolling, scene.contact_table.anyRollingFriction() && friction ? ne : 0);
-    resizeWithHeadroom(pc.incoming_external, ne);
+    resizeWithHeadroom(pc.external_target, ne);
+    std::vector<Index>& pair_of_slot = incoming_scratch_;  // slot -> e, then inverted
+    pair_of_slot.resize(ne);
     history_fill_.assign(pc.incoming_row.begin(), pc.incoming_row.end() - 1);
     tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
         const auto [k0, k1] = contactsOf(b);
         Index e = pc.external_begin[b];
         for (std::size_t k = k0; k < k1; ++k)
             if (crosses(k))
-                pc.incoming_external[std::atomic_ref<Index>(history_fill_[pc.other[k]]).fetch_add(1, std::memory_order_relaxed)] = e++;
+                pair_of_slot[std::atomic_ref<Index>(history_fill_[pc.other[k]]).fetch_add(1, std::memory_order_relaxed)] = e++;
     });
-    // Each particle gathers its incoming slots in ascending order, whatever order they were filed in.
+    // Each particle's slots take its pairs in ascending e, whatever order they were filed in, so its
+    // gather sums them in pair order.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t j = r.begin(); j != r.end(); ++j)
-            std::sort(pc.incoming_external.begin() + pc.incoming_row[j], pc.incoming_external.begin() + pc.incoming_row[j + 1]);
+        for (std::size_t j = r.begin(); j != r.end(); ++j) {
+            const auto first = pair_of_slot.begin() + pc.incoming_row[j], last = pair_of_slot.begin() + pc.incoming_row[j + 1];
+            std::sort(first, last);
+            for (auto it = first; it != last; ++it) pc.external_target[*it] = static_cast<Index>(it - pair_of_slot.begin());
+        }
     });
     pc.force_sum.resize(n);
     pc.torque_sum.resize(friction ? n : 0);

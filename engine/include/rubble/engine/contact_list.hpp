@@ -57,10 +57,13 @@ struct PairContacts {
     std::vector<Vec3> force_sum;   ///< per particle: this step's pair force
     std::vector<Vec3> torque_sum;  ///< per particle: this step's pair torque (friction only)
     std::vector<Index> external_begin;     ///< per force block: its first `external` slot (size blocks+1)
-    std::vector<PairForce> external;       ///< block-crossing pairs, in pair order
+    std::vector<PairForce> external;       ///< shares of block-crossing pairs, at external_target slots
     std::vector<Vec3> external_rolling;    ///< their rolling moment on the owner (rolling only)
-    std::vector<Index> incoming_row;       ///< size N+1: block-crossing pairs where particle j is `other`
-    std::vector<Index> incoming_external;  ///< their `external` slots, ascending
+    std::vector<Index> incoming_row;       ///< size N+1: `external` slots [row[j], row[j+1]) go to particle j
+    /// Where the e-th block-crossing pair (in pair order) hands its share over: the slots are grouped
+    /// by receiving particle (incoming_row), ascending in e within each, so that the gather reads
+    /// `external` in order.
+    std::vector<Index> external_target;
 
     std::size_t size() const { return other.size(); }
 };

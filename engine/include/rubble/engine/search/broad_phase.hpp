@@ -37,7 +37,8 @@ private:
     /// old slot -> new slot of the re-sort; kept between rebuilds (no fresh pages).
     std::vector<Index> history_row_[2];
     std::vector<Index> new_slot_;
-    std::vector<Index> history_fill_;  ///< fill cursors of the CSRs built in a rebuild
+    std::vector<Index> history_fill_;     ///< fill cursors of the CSRs built in a rebuild
+    std::vector<Index> incoming_scratch_; ///< hand-over slot -> block-crossing pair, before inversion
     std::vector<SavedHistory> history_[2];
 };
 
