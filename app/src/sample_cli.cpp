@@ -116,13 +116,13 @@ int compare(const SampleArguments& a) {
     sampling::SampleRequest r = requestOf(a);
     o.space = r.gf.space;
     o.lhs = r.lhs;
-    const auto rows = sampling::compareMethods(x, o);
+    const sampling::VoronoiProbabilities voronoi(x, o.space, o.integration_points);  // one integrator for all
+    const auto rows = sampling::compareMethods(x, o, voronoi);
     io::writeFileAtomically(dir / "compare.csv", comparisonCsv(rows));
     io::writeFileAtomically(dir / "variables.json", variablesJson(x).dump(2) + "\n");
     // Fig. 9's point sets at --n: each method once (seed --seed), with Voronoi probabilities.
     r.gf.integration_points = o.integration_points;
     r.weights = sampling::BaselineWeights::voronoi;
-    const sampling::VoronoiProbabilities voronoi(x, o.space, o.integration_points);
     for (const char* m : {"gf", "sobol", "lhs", "mcs"}) {
         r.method = sampling::methodFromName(m);
         const sampling::Sample s = sampling::drawSample(x, r, voronoi);

@@ -63,7 +63,11 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 std::vector<ComparisonRow> compareMethods(const RandomVector& x, const ComparisonOptions& o) {
-    const VoronoiProbabilities voronoi(x, o.space, o.integration_points);
+    return compareMethods(x, o, VoronoiProbabilities(x, o.space, o.integration_points));
+}
+
+std::vector<ComparisonRow> compareMethods(const RandomVector& x, const ComparisonOptions& o,
+                                          const VoronoiProbabilities& voronoi) {
     std::vector<ComparisonRow> rows;
     for (const Eigen::Index n : o.n_values) {
         SampleRequest r;

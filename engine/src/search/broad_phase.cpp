@@ -147,8 +147,9 @@ void BroadPhase::rebuild(Scene& scene) {
         }
     });
 
-    // 4. Force blocks: pairs whose other side lies outside the owner's block get an `external` slot
-    //    (in pair order); the incoming CSR lists, for particle j, those where it is `other`.
+    // 4. Force blocks: the e-th pair (in pair order) whose other side lies outside the owner's block
+    //    hands its share to slot external_target[e]; slots are grouped by receiving particle j
+    //    (incoming_row), ascending in e within each group.
     const std::size_t blocks = (n + kForceBlock - 1) / kForceBlock;
     const auto crosses = [&](std::size_t k) { return pc.other[k] / kForceBlock != pc.owner[k] / kForceBlock; };
     const auto contactsOf = [&](std::size_t b) {

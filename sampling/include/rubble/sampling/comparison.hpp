@@ -36,4 +36,8 @@ struct ComparisonRow {
 
 std::vector<ComparisonRow> compareMethods(const RandomVector& x, const ComparisonOptions& options);
 
+/// The same with an integrator built once by the caller (its space and integration points are used).
+std::vector<ComparisonRow> compareMethods(const RandomVector& x, const ComparisonOptions& options,
+                                          const VoronoiProbabilities& voronoi);
+
 }  // namespace rubble::sampling
