@@ -18,4 +18,5 @@ mkdir -p "$out"
 "$build/bin/study_dt_error" | tee "$out/dt_error.md"
 "$build/bin/study_coupling_dt" | tee "$out/coupling_dt.md"
 "$build/bin/study_fe_resolution" | tee "$out/fe_resolution.md"
+/usr/bin/python3 benchmarks/bench_scenes.py --rubble "$build/bin/rubble" --out "$out/scenes.md" ${SCENES_ARGS:-}
 python3 benchmarks/peers/run_peers.py --rubble "$build/bin/rubble" --out "$out/peers.md" ${PEERS_ARGS:-}

@@ -169,7 +169,7 @@ void DamageIndicators::appendRow(const Scene& scene, const OutputFrame& frame, s
         }
 }
 
-nlohmann::json DamageIndicators::response() const {
+nlohmann::json DamageIndicators::finish(const Scene&, const std::filesystem::path&) {
     const double drift = max_drift_.empty() ? 0.0 : *std::max_element(max_drift_.begin(), max_drift_.end());
     return {{"drift_ratio_rear", drift},
             {"drift_ratio_by_storey", max_drift_},

@@ -69,9 +69,9 @@ std::vector<std::string> seriesNames(const Scene& scene, const std::vector<NodeM
     return names;
 }
 
-std::vector<std::string> withIndicators(std::vector<std::string> names, const DamageIndicators* indicators) {
-    if (indicators) {
-        const auto more = indicators->seriesNames();
+std::vector<std::string> withRecorder(std::vector<std::string> names, const SceneRecorder* recorder) {
+    if (recorder) {
+        const auto more = recorder->seriesNames();
         names.insert(names.end(), more.begin(), more.end());
     }
     return names;
@@ -80,9 +80,9 @@ std::vector<std::string> withIndicators(std::vector<std::string> names, const Da
 class RunOutput final : public OutputSink {
 public:
     RunOutput(const Scene& scene, const std::filesystem::path& dir, const OutputSettings& settings,
-              const std::vector<NodeMonitor>& monitors, bool progress, DamageIndicators* indicators)
-        : timeseries_(dir / "timeseries.h5", withIndicators(seriesNames(scene, monitors), indicators)), monitors_(monitors),
-          progress_(progress ? std::make_unique<ProgressBar>() : nullptr), groups_(forceGroups(scene)), indicators_(indicators) {
+              const std::vector<NodeMonitor>& monitors, bool progress, SceneRecorder* recorder)
+        : timeseries_(dir / "timeseries.h5", withRecorder(seriesNames(scene, monitors), recorder)), monitors_(monitors),
+          progress_(progress ? std::make_unique<ProgressBar>() : nullptr), groups_(forceGroups(scene)), recorder_(recorder) {
         for (const EnergyTerm& t : kEnergyTerms)
             if (writesTerm(scene, t)) {
                 const std::string series = "energy/" + std::string(t.name);
@@ -90,7 +90,7 @@ public:
                 timeseries_.describe(series, "role", std::string(roleName(t.role)));
             }
         timeseries_.describe("energy/balance_error", "meaning", "|E(t) - E(0)| / energy in play");
-        if (indicators_) indicators_->describe(timeseries_);
+        if (recorder_) recorder_->describe(timeseries_);
         if (settings.fields) fields_ = std::make_unique<io::FieldsWriter>(dir / "fields.h5", dir / "fields.xdmf");
         fields_interval_ = settings.fields_interval > 0.0 ? settings.fields_interval : 10.0 * scene.settings.output_interval;
     }
@@ -121,7 +121,7 @@ public:
                 row.insert(row.end(), {u.x(), u.y(), u.z(), v.x(), v.y(), v.z()});
             }
         }
-        if (indicators_) indicators_->appendRow(scene, f, row);
+        if (recorder_) recorder_->appendRow(scene, f, row);
         timeseries_.append(row);
         last_walls_ = f.walls;
         if (fields_ && (f.time >= next_fields_ - 1e-12 || f.final)) {
@@ -184,7 +184,7 @@ private:
     std::vector<Vec3> displacement_;
     std::vector<WallForce> last_walls_;
     std::vector<std::size_t> groups_;
-    DamageIndicators* indicators_;
+    SceneRecorder* recorder_;
     std::vector<WallForce> last_mesh_;
     std::vector<double> peak_mesh_;
 };
@@ -304,10 +304,11 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
         return s.str();
     }());
     const RelaxationResult relaxed = relaxUnderGravity(scene, loaded.relaxation);
-    std::optional<DamageIndicators> indicators;
-    if (!loaded.building.sets.empty()) indicators.emplace(loaded.building, scene.mesh);
+    std::unique_ptr<SceneRecorder> recorder;
+    if (!loaded.building.sets.empty()) recorder = std::make_unique<DamageIndicators>(loaded.building, scene.mesh);
+    else if (loaded.flume) recorder = std::make_unique<FlumeRecorder>(*loaded.flume);
     Simulation sim(scene);
-    RunOutput output(scene, options.out_dir, loaded.output, loaded.monitors, options.progress, indicators ? &*indicators : nullptr);
+    RunOutput output(scene, options.out_dir, loaded.output, loaded.monitors, options.progress, recorder.get());
     const RunOutcome outcome = sim.run(output);
     output.finish(scene);
     if (loaded.output.final_particles) io::writeFileAtomically(options.out_dir / "particles_final.csv", finalParticlesCsv(scene.particles));
@@ -317,7 +318,7 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
     j["scene"] = scene.name;
     j["steps"] = outcome.steps;
     if (loaded.sample.given) j["sample"] = {{"v", loaded.sample.v}, {"h", loaded.sample.h}, {"rho", loaded.sample.rho}};
-    if (indicators) j["response"] = indicators->response();
+    if (recorder) j[recorder->summaryKey()] = recorder->finish(scene, options.out_dir);
     if (relaxed.ran)
         j["relaxation"] = {{"time", relaxed.time},           {"steps", relaxed.steps},
                            {"wall_seconds", relaxed.wall_seconds}, {"converged", relaxed.converged},

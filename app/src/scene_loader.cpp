@@ -64,7 +64,9 @@ ContactPairParameters readContact(TableReader& t, const ContactPairParameters& b
 /// [coupling]: the particles' contact with the mesh. Friction, damping, ShearK and the no-tension clip
 /// default to the particles' own [contact] values; the stiffness is the penalty rule's (Eq. 22 and
 /// the soft constraint), so norm_k, kn and rolling_friction have no meaning here and are refused.
-void readCoupling(TableReader t, Scene& s, const ContactPairParameters& particle_contact) {
+/// `mesh_default`: the mesh contact's parameters where [coupling] does not set them (the particles'
+/// own, or the flume barrier's friction).
+void readCoupling(TableReader t, Scene& s, const ContactPairParameters& mesh_default) {
     for (const char* key : {"norm_k", "kn", "rolling_friction"})
         if (t.has(key))
             t.fail(key, "", "the mesh contact's stiffness is the penalty rule's: set coupling.slsfac and coupling.sofscl instead");
@@ -74,7 +76,7 @@ void readCoupling(TableReader t, Scene& s, const ContactPairParameters& particle
     c.penalty.slsfac = t.number("slsfac", c.penalty.slsfac, Range::positive());
     c.penalty.sofscl = t.number("sofscl", c.penalty.sofscl, {0.0, 1.0, true, false});
     c.node_skin = t.number("node_skin", c.node_skin, Range::nonNegative());
-    ContactPairParameters mesh = particle_contact;
+    ContactPairParameters mesh = mesh_default;
     mesh.rolling_friction = 0.0;
     mesh.friction = t.number("friction", mesh.friction, Range::nonNegative());
     mesh.damping_normal = t.number("damping_normal", mesh.damping_normal, {0.0, 1.0, false, true});
@@ -167,7 +169,8 @@ void addDebrisBlock(TableReader& t, TableReader debris, LoadedScene& out, double
     out.scene.walls.addPlane(ground, block.ground.point, block.ground.normal);
 }
 
-void readParticles(TableReader t, LoadedScene& out, Region& region, TableReader debris, const geometry::BuildingLayout* layout) {
+void readParticles(TableReader t, LoadedScene& out, Region& region, TableReader debris, const geometry::BuildingLayout* layout,
+                   const std::optional<FlumeSettings>& flume, const ContactPairParameters& particle_contact) {
     Particles& p = out.scene.particles;
     const std::string file = out.file;
     ParticleMaterial mat;
@@ -176,7 +179,9 @@ void readParticles(TableReader t, LoadedScene& out, Region& region, TableReader 
     mat.poisson = t.number("poisson", 0.25, Range::open(-1.0, 0.5));
     const double kappa = bulkModulus(mat.young, mat.poisson);
     const Eigen::Vector3d velocity = t.vector3("velocity", Eigen::Vector3d::Zero());
-    const std::string source = t.string("source", "generate", {"generate", "file", "list", "debris_block"});
+    const std::string source = t.string("source", "generate", {"generate", "file", "list", "debris_block", "flume"});
+    if (flume && source != "flume") t.fail("source", "\"" + source + "\"", "a scene with [flume] takes its particles from it: particles.source = \"flume\"");
+    if (!flume && source == "flume") t.fail("source", "\"flume\"", "needs the scene's [flume] table");
     const auto addAll = [&](const std::vector<Eigen::Vector3d>& x, const std::vector<double>& r,
                             const std::vector<Eigen::Vector3d>& v) {
         for (std::size_t i = 0; i < x.size(); ++i) p.add(x[i], v.empty() ? velocity : v[i], r[i], mat.density, kappa, 0);
@@ -184,6 +189,10 @@ void readParticles(TableReader t, LoadedScene& out, Region& region, TableReader 
     if (source != "debris_block") debris.finish();  // [debris] keys belong to the debris block only
     if (source == "debris_block") {
         addDebrisBlock(t, debris, out, kappa, layout);
+    } else if (source == "flume") {
+        out.flume = addFlume(*flume, t, out.scene, particle_contact, kappa);
+        out.generated_solid_fraction = flume->spec.bulk_density / flume->spec.particle_density;
+        out.generated_bulk_density = flume->spec.bulk_density;
     } else if (source == "list") {
         const auto x = t.vectorList("positions");
         const auto r = t.numberList("radii", Range::positive());
@@ -347,13 +356,20 @@ LoadedScene loadScene(const std::filesystem::path& path, const std::vector<std::
         layout = model.layout;
         out.building.floor_levels = model.layout.floor_levels;
     }
-    if (root.has("particles")) readParticles(root.table("particles"), out, region, root.table("debris"), layout ? &*layout : nullptr);
+    std::optional<FlumeSettings> flume;
+    if (root.has("flume")) {
+        if (root.table("simulation").has("gravity"))
+            throw sceneError(out.file, "simulation.gravity", "", "the flume sets gravity (flume.gravity, straight down); leave simulation.gravity out");
+        flume = readFlume(root.table("flume"));
+    }
+    if (root.has("particles"))
+        readParticles(root.table("particles"), out, region, root.table("debris"), layout ? &*layout : nullptr, flume, particle_contact);
     else root.table("debris").finish();
     readWalls(root.tableArray("walls"), out, particle_contact, region);
     if (root.has("fem")) readFem(root.table("fem"), out.scene, building ? &*building : nullptr, out.building.sets);
     if (root.has("coupling") && (out.scene.particles.size() == 0 || out.scene.mesh.empty()))
         throw sceneError(out.file, "coupling", "", "couples particles with a mesh: the scene needs both [particles] and [fem]");
-    readCoupling(root.table("coupling"), out.scene, particle_contact);
+    readCoupling(root.table("coupling"), out.scene, out.flume ? out.flume->barrier_contact : particle_contact);
     out.monitors = readMonitors(root.tableArray("monitors"), out.scene.mesh);
     root.finish();
     return out;

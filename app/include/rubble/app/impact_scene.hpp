@@ -4,6 +4,7 @@
 // indicators of Table 7 recorded over the run.
 #pragma once
 
+#include "rubble/app/scene_recorder.hpp"
 #include "rubble/app/toml_reader.hpp"
 #include "rubble/engine/io/mesh_file.hpp"
 #include "rubble/engine/io/timeseries_writer.hpp"
@@ -63,20 +64,21 @@ struct BuildingMonitors {
 /// (the largest displacement magnitude among the nodes of the first-hit wall's and column's foot
 /// still in the model), the eroded hexahedra, the impact force (the particles' force on the mesh
 /// along the flow, +x); and the displacement of every node of the lines A, B and C.
-class DamageIndicators {
+class DamageIndicators final : public SceneRecorder {
 public:
     /// Takes the mesh's current positions as the reference of every displacement. Throws
     /// std::invalid_argument when a node set the indicators need is missing.
     DamageIndicators(const BuildingMonitors& monitors, const FeMesh& mesh);
-    /// timeseries.h5 series names (response/..., lines/...), in the order appendRow writes them.
-    std::vector<std::string> seriesNames() const;
-    /// Their attributes: each response series' meaning, each line node's reference height "z".
-    void describe(io::TimeseriesWriter& timeseries) const;
+    /// response/... and lines/... series.
+    std::vector<std::string> seriesNames() const override;
+    /// Each response series' meaning, each line node's reference height "z".
+    void describe(io::TimeseriesWriter& timeseries) const override;
     /// Measures the frame into `row` and keeps the maxima.
-    void appendRow(const Scene& scene, const OutputFrame& frame, std::vector<double>& row);
+    void appendRow(const Scene& scene, const OutputFrame& frame, std::vector<double>& row) override;
+    std::string summaryKey() const override { return "response"; }
     /// summary.json "response": drift_ratio_rear, d_wall, d_column, eroded_elements,
     /// peak_impact_force (each the largest over the run; eroded at the end), drift_ratio_by_storey.
-    nlohmann::json response() const;
+    nlohmann::json finish(const Scene& scene, const std::filesystem::path& run_dir) override;
 
 private:
     struct Line {

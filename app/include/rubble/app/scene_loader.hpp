@@ -3,12 +3,14 @@
 #pragma once
 
 #include "rubble/app/fem_scene.hpp"
+#include "rubble/app/flume_scene.hpp"
 #include "rubble/app/impact_scene.hpp"
 #include "rubble/engine/scene.hpp"
 
 #include <toml++/toml.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,8 @@ struct LoadedScene {
     RelaxationSettings relaxation;          ///< [relaxation]: the building settles under gravity first
     /// The [building]'s node sets and floor levels; empty sets without a building.
     BuildingMonitors building;
+    /// The flume (particles.source = "flume") as its recorder needs it.
+    std::optional<FlumeLayout> flume;
 };
 
 /// Applies "a.b.c=value" (value parsed as TOML, else taken as a string; numeric segments index arrays).
