@@ -133,7 +133,8 @@ struct Region {
 /// particles.source = "debris_block": the debris block of PAPER §8 (3 m long, the building's width,
 /// height sample.h, bulk density sample.rho, speed sample.v) against the building's impact face
 /// (x = 0), on a ground plane at the foundation's top (z = 0), densely packed.
-void addDebrisBlock(TableReader& t, TableReader debris, LoadedScene& out, double kappa, const geometry::BuildingLayout* layout) {
+void addDebrisBlock(TableReader& t, TableReader debris, LoadedScene& out, double kappa, const geometry::BuildingLayout* layout,
+                    ContactPairParameters ground_contact) {
     if (!layout) t.fail("source", "\"debris_block\"", "needs the scene's [building] (the block is placed against its impact face)");
     if (!out.sample.given) t.fail("source", "\"debris_block\"", "needs the [sample] table (v, h, rho)");
     for (const char* key : {"density", "velocity", "count"})
@@ -151,6 +152,7 @@ void addDebrisBlock(TableReader& t, TableReader debris, LoadedScene& out, double
     spec.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
     spec.length = debris.number("length", spec.length, Range::positive());
     if (debris.has("gap")) spec.gap = debris.number("gap", 0.0, Range::nonNegative());
+    ground_contact.friction = debris.number("ground_friction", ground_contact.friction, Range::nonNegative());
     debris.finish();
     geometry::DebrisBlock block;
     try {
@@ -165,7 +167,7 @@ void addDebrisBlock(TableReader& t, TableReader debris, LoadedScene& out, double
         p.add(block.packing.centres[i], block.velocities[i], block.packing.radii[i], block.particle_density, kappa, 0);
     out.generated_solid_fraction = block.packing.solid_fraction;
     out.generated_bulk_density = spec.rho;
-    const Index ground = out.scene.addWall("ground", out.scene.contact_table(0, 0));
+    const Index ground = out.scene.addWall("ground", ground_contact);
     out.scene.walls.addPlane(ground, block.ground.point, block.ground.normal);
 }
 
@@ -188,7 +190,7 @@ void readParticles(TableReader t, LoadedScene& out, Region& region, TableReader 
     };
     if (source != "debris_block") debris.finish();  // [debris] keys belong to the debris block only
     if (source == "debris_block") {
-        addDebrisBlock(t, debris, out, kappa, layout);
+        addDebrisBlock(t, debris, out, kappa, layout, particle_contact);
     } else if (source == "flume") {
         out.flume = addFlume(*flume, t, out.scene, particle_contact, kappa);
         out.generated_solid_fraction = flume->spec.bulk_density / flume->spec.particle_density;

@@ -1,7 +1,8 @@
 // The building-impact scene at a coarse resolution (scenes/building_impact.toml, PAPER §8-9): the
 // building settled under gravity stays below every Table 7 threshold with no debris, a mid-range
-// sample runs stably with a closed energy balance and writes every output, and the response grows
-// with the sample's speed and flow height.
+// sample runs stably with a closed energy balance and writes every output, the response grows
+// with the sample's speed and flow height, and against a stiff elastic building the force after the
+// first surge has the hydrodynamic scale rho v^2 h w.
 #include "test_support.hpp"
 #include "rubble/app/run_command.hpp"
 #include "rubble/app/scene_loader.hpp"
@@ -47,6 +48,19 @@ bool hasDataset(const fs::path& file, const std::string& name) {
     }
     H5Fclose(f);
     return found;
+}
+
+/// A 1-D double dataset of an HDF5 file.
+std::vector<double> readSeries(const fs::path& file, const std::string& name) {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Sclose(space);
+    H5Dclose(d);
+    H5Fclose(f);
+    return values;
 }
 
 }  // namespace
@@ -112,4 +126,39 @@ TEST(BuildingImpact, ResponseGrowsWithSpeedAndFlowHeight) {
         drift = d;
         force = f;
     }
+}
+
+TEST(BuildingImpact, ForceAfterTheSurgeHasTheHydrodynamicScale) {
+    // A stiff elastic building (the scene's stiff_elastic, here at concrete's 30 GPa: the force's
+    // windows are those of 300 GPa within their scatter, README, at a third of the steps), a block
+    // 6 m long so that it still arrives over the window, and a frictionless ground so that the
+    // block reaches the face at v rather than braked by the ground.
+    const double v = 6.0, h = 3.0, rho = 1800.0;
+    std::vector<std::string> sets = coarse(v, h, rho);
+    sets.insert(sets.end(), {"fem.meshes.0.material=stiff_elastic", "fem.materials.2.young=30e9", "debris.length=6",
+                             "debris.ground_friction=0", "simulation.end_time=0.45", "output.fields=false"});
+    app::LoadedScene loaded = app::loadScene(kScene, sets);
+    const fs::path out = test::freshFolder();
+    const auto j = run(loaded, out);
+    ASSERT_TRUE(j["stable"].get<bool>()) << j.dump();
+    EXPECT_EQ(j["response"]["eroded_elements"].get<int>(), 0);
+    const std::vector<double> t = readSeries(out / "timeseries.h5", "time");
+    const std::vector<double> force = readSeries(out / "timeseries.h5", "response/impact_force");
+    ASSERT_EQ(t.size(), force.size());
+    // The first 0.15 s (the study's whole run) is the surge: the front compacting against the face
+    // at several times rho v^2 h w. After it the flow turns up the face: F = k rho v^2 h w, k ~ 1.
+    double surge = 0.0, steady = 0.0;
+    std::size_t n_surge = 0, n_steady = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        if (t[i] > 0.0 && t[i] <= 0.05) surge += force[i], ++n_surge;
+        if (t[i] > 0.15 && t[i] <= 0.45) steady += force[i], ++n_steady;
+    }
+    ASSERT_GT(n_surge, 10u);
+    ASSERT_GT(n_steady, 100u);
+    const double scale = rho * v * v * h * 3.15;  // w = the building's width = the block's
+    const double k_surge = surge / n_surge / scale, k_steady = steady / n_steady / scale;
+    std::printf("F / (rho v^2 h w): surge (0-0.05 s) %.2f, quasi-steady (0.15-0.45 s) %.2f\n", k_surge, k_steady);
+    EXPECT_GT(k_steady, 0.5);
+    EXPECT_LT(k_steady, 2.0);
+    EXPECT_GT(k_surge, k_steady);  // the compaction front's surge exceeds the steady push
 }
