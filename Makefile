@@ -2,8 +2,6 @@
 BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
-# The plots use Debian's python3-h5py and python3-matplotlib, so Debian's interpreter.
-PLOT_PYTHON ?= /usr/bin/python3
 
 .PHONY: deps build run test test-fast bench peers clean
 
@@ -16,10 +14,15 @@ $(BUILD)/CMakeCache.txt:
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS)
 
-# The main job on its built-in default: the packing scene (campaigns arrive with their issue).
+# The main job on its built-in default: the quick campaign (16 GF samples of the building impact at
+# 0.3 m, analysis and report). A finished campaign is kept: `make run` again only redraws its report.
 run: build
-	$(BUILD)/bin/rubble run scenes/packing.toml --out out/packing
-	$(PLOT_PYTHON) scripts/plots/plot_run.py out/packing
+	if [ -f out/campaign/campaign.toml ]; then \
+	  $(BUILD)/bin/rubble campaign --preset quick --jobs $(JOBS) --out out/campaign --resume; \
+	else \
+	  $(BUILD)/bin/rubble campaign --preset quick --jobs $(JOBS) --out out/campaign; \
+	fi
+	@echo "report: out/campaign/report.md"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)

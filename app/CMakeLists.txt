@@ -11,3 +11,14 @@ target_compile_definitions(rubble_app PRIVATE RUBBLE_PLOTS_DIR="${CMAKE_SOURCE_D
   RUBBLE_DEFAULT_PLOT_PYTHON="${RUBBLE_APP_PLOT_PYTHON}")
 add_executable(rubble src/main.cpp)
 target_link_libraries(rubble PRIVATE rubble_app TBB::tbb)
+# The building-impact scene, embedded for `rubble campaign` (no file to prepare).
+file(READ ${CMAKE_SOURCE_DIR}/scenes/building_impact.toml RUBBLE_BUILDING_IMPACT_SCENE)
+configure_file(embedded_scenes.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rubble/app/embedded_scenes.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/building_impact.toml)
+target_include_directories(rubble_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# MPI for campaigns across machines (`mpirun -np R rubble campaign ...`), when OpenMPI is installed.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  target_link_libraries(rubble_app PRIVATE MPI::MPI_C)
+  target_compile_definitions(rubble_app PRIVATE RUBBLE_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+endif()

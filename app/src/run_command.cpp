@@ -9,7 +9,7 @@
 #include "rubble/engine/simulation.hpp"
 
 #include <tbb/global_control.h>
-#include <tbb/info.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <limits>
@@ -272,8 +272,10 @@ std::uint64_t stateDigest(const Scene& scene) {
 }
 
 nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
-    const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    // threads = 0: the threads of the arena this runs in (all cores, or a campaign job's share).
+    const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    std::optional<tbb::global_control> limit;
+    if (options.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
     Scene& scene = loaded.scene;
     if (options.explain) {
         Simulation sim(scene);

@@ -325,11 +325,10 @@ void readWalls(std::vector<TableReader> tables, LoadedScene& out, const ContactP
 
 }  // namespace
 
-LoadedScene loadScene(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-    LoadedScene out;
-    out.file = path.string();
-    if (!std::filesystem::exists(path)) throw SceneError(out.file + ": no such scene file");
-    out.resolved = readTomlFile(out.file);
+namespace {
+
+/// Overrides, validates and builds the scene whose table `out.resolved` holds.
+LoadedScene buildScene(LoadedScene out, const std::filesystem::path& path, const std::vector<std::string>& overrides) {
     for (const auto& o : overrides) applyOverride(out.resolved, o, out.file);
 
     TableReader root(&out.resolved, "", out.file);
@@ -375,6 +374,23 @@ LoadedScene loadScene(const std::filesystem::path& path, const std::vector<std::
     out.monitors = readMonitors(root.tableArray("monitors"), out.scene.mesh);
     root.finish();
     return out;
+}
+
+}  // namespace
+
+LoadedScene loadScene(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+    LoadedScene out;
+    out.file = path.string();
+    if (!std::filesystem::exists(path)) throw SceneError(out.file + ": no such scene file");
+    out.resolved = readTomlFile(out.file);
+    return buildScene(std::move(out), path, overrides);
+}
+
+LoadedScene loadSceneText(std::string_view text, const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+    LoadedScene out;
+    out.file = path.string();
+    out.resolved = parseToml(text, out.file);
+    return buildScene(std::move(out), path, overrides);
 }
 
 }  // namespace rubble::app

@@ -229,14 +229,30 @@ void TableReader::finish() const {
     }
 }
 
+namespace {
+
+SceneError parseError(const std::string& file, const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << file << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+    return SceneError(msg.str());
+}
+
+}  // namespace
+
 toml::table readTomlFile(const std::string& file) {
     if (!std::filesystem::exists(file)) throw SceneError(file + ": no such file");
     try {
         return toml::parse_file(file);
     } catch (const toml::parse_error& e) {
-        std::ostringstream msg;
-        msg << file << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
-        throw SceneError(msg.str());
+        throw parseError(file, e);
+    }
+}
+
+toml::table parseToml(std::string_view text, const std::string& file) {
+    try {
+        return toml::parse(text, file);
+    } catch (const toml::parse_error& e) {
+        throw parseError(file, e);
     }
 }
 

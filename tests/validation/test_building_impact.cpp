@@ -3,6 +3,7 @@
 // sample runs stably with a closed energy balance and writes every output, the response grows
 // with the sample's speed and flow height, and against a stiff elastic building the force after the
 // first surge has the hydrodynamic scale rho v^2 h w.
+#include "hdf5_support.hpp"
 #include "test_support.hpp"
 #include "rubble/app/run_command.hpp"
 #include "rubble/app/scene_loader.hpp"
@@ -48,19 +49,6 @@ bool hasDataset(const fs::path& file, const std::string& name) {
     }
     H5Fclose(f);
     return found;
-}
-
-/// A 1-D double dataset of an HDF5 file.
-std::vector<double> readSeries(const fs::path& file, const std::string& name) {
-    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
-    const hid_t space = H5Dget_space(d);
-    std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
-    H5Sclose(space);
-    H5Dclose(d);
-    H5Fclose(f);
-    return values;
 }
 
 }  // namespace
@@ -142,8 +130,8 @@ TEST(BuildingImpact, ForceAfterTheSurgeHasTheHydrodynamicScale) {
     const auto j = run(loaded, out);
     ASSERT_TRUE(j["stable"].get<bool>()) << j.dump();
     EXPECT_EQ(j["response"]["eroded_elements"].get<int>(), 0);
-    const std::vector<double> t = readSeries(out / "timeseries.h5", "time");
-    const std::vector<double> force = readSeries(out / "timeseries.h5", "response/impact_force");
+    const std::vector<double> t = test::readSeries(out / "timeseries.h5", "time");
+    const std::vector<double> force = test::readSeries(out / "timeseries.h5", "response/impact_force");
     ASSERT_EQ(t.size(), force.size());
     // The first 0.15 s (the study's whole run) is the surge: the front compacting against the face
     // at several times rho v^2 h w. After it the flow turns up the face: F = k rho v^2 h w, k ~ 1.

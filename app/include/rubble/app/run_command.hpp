@@ -11,7 +11,7 @@ namespace rubble::app {
 
 struct RunOptions {
     std::filesystem::path out_dir;
-    int threads = 0;        ///< 0 = all hardware threads
+    int threads = 0;        ///< 0 = the current TBB arena's (all hardware threads outside any)
     bool progress = false;  ///< progress bar on stdout
     bool explain = false;   ///< print pipeline and time step, do not run
 };

@@ -44,4 +44,7 @@ void applyOverride(toml::table& root, const std::string& assignment, const std::
 /// Loads, overrides, validates and builds. Throws SceneError (one line: file, key, value, why).
 LoadedScene loadScene(const std::filesystem::path& path, const std::vector<std::string>& overrides);
 
+/// The same for a scene given as TOML text; `path` names it in messages and anchors relative paths.
+LoadedScene loadSceneText(std::string_view text, const std::filesystem::path& path, const std::vector<std::string>& overrides);
+
 }  // namespace rubble::app

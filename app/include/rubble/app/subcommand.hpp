@@ -18,6 +18,7 @@ Subcommand addSampleCommand(CLI::App& app);   ///< rubble sample --method ... --
 Subcommand addAnalyzeCommand(CLI::App& app);  ///< rubble analyze RESULTS [--out DIR]
 Subcommand addMaterialTestCommand(CLI::App& app);  ///< rubble material-test --material M --path P --out F.csv
 Subcommand addMeshCommand(CLI::App& app);          ///< rubble mesh [--set building.KEY=V]... --out DIR
+Subcommand addCampaignCommand(CLI::App& app);      ///< rubble campaign [--preset P] [--samples N] ... --out DIR
 
 /// Whether progress output goes to stdout: a terminal, and not --quiet.
 bool showProgress(bool quiet);

@@ -61,6 +61,8 @@ private:
 
 /// Parses a TOML file; a missing file or a syntax error is a SceneError naming the file (and line:column).
 toml::table readTomlFile(const std::string& file);
+/// TOML text named `file` in messages; throws SceneError "FILE:LINE:COLUMN: WHY".
+toml::table parseToml(std::string_view text, const std::string& file);
 
 /// A number as messages show it (shortest default stream form: 12, 0.05, 1e-06).
 std::string formatNumber(double v);

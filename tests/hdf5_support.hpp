@@ -1,0 +1,29 @@
+// Reading the HDF5 outputs in the test suites: a whole 1-D double dataset, and whether a path exists.
+#pragma once
+
+#include <hdf5.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rubble::test {
+
+/// The 1-D double dataset `name` of `file` (empty when the file or the dataset is missing).
+inline std::vector<double> readSeries(const std::filesystem::path& file, const std::string& name) {
+    std::vector<double> values;
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return values;
+    if (H5Lexists(f, name.substr(0, name.find('/')).c_str(), H5P_DEFAULT) > 0 && H5Lexists(f, name.c_str(), H5P_DEFAULT) > 0) {
+        const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+        const hid_t space = H5Dget_space(d);
+        values.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+        H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+        H5Sclose(space);
+        H5Dclose(d);
+    }
+    H5Fclose(f);
+    return values;
+}
+
+}  // namespace rubble::test
