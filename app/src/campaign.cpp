@@ -25,6 +25,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -199,20 +200,25 @@ private:
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-/// Runs sample k into its directory (cleared first: a killed run's partial files go); a run the
-/// scene refuses leaves refused.txt with the reason instead of summary.json.
+/// Runs sample k into its directory (cleared first: a killed run's partial files go). A sample the
+/// scene cannot be built for (e.g. its block does not pack at this particle size) or refuses to run
+/// leaves refused.txt with the reason instead of summary.json; the campaign goes on.
 void runSample(const fs::path& scene, const Resolved& r, const CampaignSample& s, const fs::path& dir) {
     fs::remove_all(dir);
     fs::create_directories(dir);
+    std::optional<LoadedScene> loaded;
     try {
-        LoadedScene loaded = loadScene(scene, runOverrides(r, s));
+        loaded.emplace(loadScene(scene, runOverrides(r, s)));
+    } catch (const std::exception& e) {
+        io::writeFileAtomically(dir / "refused.txt", std::string("the scene could not be built: ") + e.what() + "\n");
+        return;
+    }
+    try {
         RunOptions options;
         options.out_dir = dir;
         options.threads = 0;  // the arena's
-        runScene(loaded, options);
+        runScene(*loaded, options);
     } catch (const SceneRefused& e) {
-        io::writeFileAtomically(dir / "refused.txt", std::string(e.what()) + "\n");
-    } catch (const SceneError& e) {
         io::writeFileAtomically(dir / "refused.txt", std::string(e.what()) + "\n");
     }
 }
