@@ -237,10 +237,17 @@ CampaignResult runCampaign(const CampaignOptions& o, CampaignRanks& ranks) {
         drawn = drawSamples(r);
         // Every override must be one the runs accept: the first sample's scene loads before anything
         // is written (a resumed campaign keeps the scene it started with).
-        if (fs::exists(scene))
-            loadScene(scene, runOverrides(r, drawn.samples.front()));
-        else
-            loadSceneText(kBuildingImpactScene, scene, runOverrides(r, drawn.samples.front()));
+        try {
+            if (fs::exists(scene))
+                loadScene(scene, runOverrides(r, drawn.samples.front()));
+            else
+                loadSceneText(kBuildingImpactScene, scene, runOverrides(r, drawn.samples.front()));
+        } catch (const SceneError&) {
+            throw;
+        } catch (const std::exception&) {
+            // the settings are valid but this sample cannot be built (its block does not pack):
+            // its run directory will say so, as any other sample's
+        }
         fs::create_directories(o.out / "runs");
         if (!fs::exists(scene)) io::writeFileAtomically(scene, kBuildingImpactScene);
         io::writeFileAtomically(o.out / "samples.csv", drawn.csv);

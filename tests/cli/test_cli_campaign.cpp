@@ -154,3 +154,23 @@ TEST(CliCampaign, TwoMpiRanksGiveTheLocalResults) {
     expectSameRunStates(dir / "local", dir / "ranks");
     EXPECT_TRUE(contains(readText(dir / "ranks" / "report.md"), "2 MPI ranks"));
 }
+
+TEST(CliCampaign, SampleThatCannotBeBuiltIsRecordedAndTheCampaignGoesOn) {
+    // Three GF samples with 0.4-0.5 m spheres: sample 2 (h 1.44 m: about three sphere layers) does
+    // not pack to the block's solid fraction; samples 1 and 3 do.
+    const fs::path dir = freshFolder();
+    const CliResult r = runRubble(dir, "campaign --samples 3 --set mesh.element_size=0.5 --set particles.d_min=0.4 "
+                                       "--set particles.d_max=0.5 --set simulation.end_time=0.01 --set relaxation.time=0.01 "
+                                       "--set output.fields=false --no-plots --threads 2 --out c");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string why = readText(dir / "c" / "runs" / "0001" / "refused.txt");
+    EXPECT_TRUE(contains(why, "could not be built")) << why;
+    EXPECT_TRUE(fs::exists(dir / "c" / "runs" / "0000" / "summary.json"));
+    EXPECT_TRUE(fs::exists(dir / "c" / "runs" / "0002" / "summary.json"));
+    const auto stable = readSeries(dir / "c" / "campaign.h5", "run/stable");
+    ASSERT_EQ(stable.size(), 3u);
+    EXPECT_EQ(stable[0], 1.0);
+    EXPECT_EQ(stable[1], 0.0);
+    EXPECT_TRUE(std::isnan(readSeries(dir / "c" / "campaign.h5", "response/d_wall")[1]));
+    EXPECT_TRUE(contains(readText(dir / "c" / "report.md"), "1 run(s) without a result"));
+}
