@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: deps build run test test-fast bench peers clean
+.PHONY: deps build rubble run test test-fast bench peers clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -14,9 +14,13 @@ $(BUILD)/CMakeCache.txt:
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS)
 
+# The executable alone (no tests, no benchmarks): what `make run` needs.
+rubble: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j$(JOBS) --target rubble
+
 # The main job on its built-in default: the quick campaign (16 GF samples of the building impact at
 # 0.3 m, analysis and report). A finished campaign is kept: `make run` again only redraws its report.
-run: build
+run: rubble
 	if [ -f out/campaign/campaign.toml ]; then \
 	  $(BUILD)/bin/rubble campaign --preset quick --jobs $(JOBS) --out out/campaign --resume; \
 	else \
