@@ -13,6 +13,7 @@
 #include "rubble/app/subcommand.hpp"
 #include "rubble/app/toml_reader.hpp"
 #include "rubble/engine/io/atomic_file.hpp"
+#include "rubble/engine/number_text.hpp"
 #include "rubble/engine/simulation.hpp"
 #include "rubble/sampling/sampler.hpp"
 
@@ -101,7 +102,8 @@ void claimDirectory(const fs::path& out, const Resolved& r, bool resume) {
                          "the campaign there has other settings (preset, samples, method, seed or --set): resume it with the same ones");
 }
 
-std::string number(double x) {
+/// 17 significant digits: the --set value reads back as the same double.
+std::string exactNumber(double x) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.17g", x);
     return buffer;
@@ -109,7 +111,7 @@ std::string number(double x) {
 
 std::vector<std::string> runOverrides(const Resolved& r, const CampaignSample& s) {
     std::vector<std::string> sets = r.sets;
-    sets.insert(sets.end(), {"sample.v=" + number(s.v), "sample.h=" + number(s.h), "sample.rho=" + number(s.rho)});
+    sets.insert(sets.end(), {"sample.v=" + exactNumber(s.v), "sample.h=" + exactNumber(s.h), "sample.rho=" + exactNumber(s.rho)});
     return sets;
 }
 
@@ -168,7 +170,7 @@ public:
                           run.wall_seconds);
             line << body;
         } else {
-            line << "no result: " << run.failure << " (" << number(run.wall_seconds) << " s)";
+            line << "no result: " << run.failure << " (" << numberText(run.wall_seconds) << " s)";
         }
         std::cout << (bar_ ? "\r\033[K" : "") << line.str() << "\n";
         if (bar_) drawBar();

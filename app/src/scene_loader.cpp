@@ -1,4 +1,4 @@
-// Scene loading: the TOML schema of README "Scene files", validated key by key, turned into an
+// Scene loading: the TOML schema of docs/scenes.md, validated key by key, turned into an
 // engine Scene (particles generated or read, walls, contact table, settings).
 #include "rubble/app/scene_loader.hpp"
 

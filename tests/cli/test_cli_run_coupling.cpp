@@ -3,6 +3,7 @@
 // the plot; [coupling] keys that have no meaning for the mesh contact, or a [coupling] table in a
 // scene without both particles and a mesh, exit 2 naming the key.
 #include "cli/cli_support.hpp"
+#include "hdf5_support.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -14,6 +15,7 @@
 using rubble::test::contains;
 using rubble::test::expectRefused;
 using rubble::test::freshFolder;
+using rubble::test::hasDataset;
 using rubble::test::quoted;
 using rubble::test::readText;
 using rubble::test::runRubble;
@@ -25,14 +27,6 @@ const std::string kWall = std::string(RUBBLE_SOURCE_DIR) + "/scenes/debris_on_wa
 const std::string kPacking = std::string(RUBBLE_SOURCE_DIR) + "/scenes/packing.toml";
 const std::string kShort = "--set simulation.end_time=0.006";
 
-bool hasDataset(const fs::path& file, const std::string& name) {
-    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0) return false;
-    const bool found = H5Lexists(f, name.substr(0, name.find('/')).c_str(), H5P_DEFAULT) > 0 &&
-                       H5Lexists(f, name.c_str(), H5P_DEFAULT) > 0;
-    H5Fclose(f);
-    return found;
-}
 }  // namespace
 
 TEST(CliRunCoupling, DebrisOnAWallRunsCoupledAndRecordsTheContact) {

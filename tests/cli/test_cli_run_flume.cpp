@@ -3,6 +3,7 @@
 // the plot draws them; the elastic barrier runs through the coupling; keys that do not belong to the
 // flume are refused.
 #include "cli/cli_support.hpp"
+#include "hdf5_support.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -14,6 +15,7 @@
 using rubble::test::contains;
 using rubble::test::expectRefused;
 using rubble::test::freshFolder;
+using rubble::test::hasDataset;
 using rubble::test::quoted;
 using rubble::test::readText;
 using rubble::test::runRubble;
@@ -24,14 +26,6 @@ const std::string kFlume = std::string(RUBBLE_SOURCE_DIR) + "/scenes/flume.toml"
 const std::string kShort =
     "--set flume.barrier_distance=0.25 --set simulation.end_time=0.35 --set particles.d_min=0.016 --set particles.d_max=0.02 --quiet";
 
-bool hasDataset(const fs::path& file, const std::string& group, const std::string& name) {
-    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0) return false;
-    const std::string path = group.empty() ? name : group + "/" + name;
-    const bool found = (group.empty() || H5Lexists(f, group.c_str(), H5P_DEFAULT) > 0) && H5Lexists(f, path.c_str(), H5P_DEFAULT) > 0;
-    H5Fclose(f);
-    return found;
-}
 }  // namespace
 
 TEST(CliRunFlume, ShortFlumeRecordsTheBarrierForceFrontAndDeposit) {
@@ -55,9 +49,9 @@ TEST(CliRunFlume, ShortFlumeRecordsTheBarrierForceFrontAndDeposit) {
     EXPECT_GT(f["deposit_length_parallel"].get<double>(), 0.0);
     EXPECT_LE(f["deposit_length_parallel"].get<double>(), 0.4 + 0.02);
     for (const char* s : {"time", "barrier_force", "barrier_force_smoothed", "front_position", "front_velocity"})
-        EXPECT_TRUE(hasDataset(run / "flume.h5", "", s)) << s;
+        EXPECT_TRUE(hasDataset(run / "flume.h5", s)) << s;
     for (const char* s : {"barrier_force", "front_position", "front_velocity"})
-        EXPECT_TRUE(hasDataset(run / "timeseries.h5", "flume", s)) << s;
+        EXPECT_TRUE(hasDataset(run / "timeseries.h5", std::string("flume/") + s)) << s;
     const std::string plot = std::string(RUBBLE_PLOT_PYTHON) + " " + quoted(std::string(RUBBLE_SOURCE_DIR) + "/scripts/plots/plot_flume.py") +
                              " " + quoted(run.string()) + " > /dev/null";
     EXPECT_EQ(std::system(plot.c_str()), 0);

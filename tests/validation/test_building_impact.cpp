@@ -39,17 +39,6 @@ nlohmann::json run(app::LoadedScene& loaded, const fs::path& out) {
     return app::runScene(loaded, options);
 }
 
-bool hasDataset(const fs::path& file, const std::string& name) {
-    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0) return false;
-    bool found = true;
-    for (std::size_t at = name.find('/'); found; at = name.find('/', at + 1)) {
-        found = H5Lexists(f, name.substr(0, at).c_str(), H5P_DEFAULT) > 0;
-        if (at == std::string::npos) break;
-    }
-    H5Fclose(f);
-    return found;
-}
 
 }  // namespace
 
@@ -92,7 +81,7 @@ TEST(BuildingImpact, MidRangeSampleRunsStablyAndWritesEveryOutput) {
     for (const char* s : {"response/drift_ratio_storey_0", "response/drift_ratio_storey_1", "response/d_wall", "response/d_column",
                           "response/eroded_elements", "response/impact_force", "lines/line_A/node_0/u_x", "lines/line_C/node_0/u_z",
                           "coupling/wall/force_normal"})
-        EXPECT_TRUE(hasDataset(ts, s)) << s;
+        EXPECT_TRUE(test::hasDataset(ts, s)) << s;
     EXPECT_TRUE(fs::exists(out / "fields.h5"));
     EXPECT_TRUE(fs::exists(out / "fields.xdmf"));
     const std::string plot = std::string(RUBBLE_PLOT_PYTHON) + " '" + RUBBLE_SOURCE_DIR + "/scripts/plots/plot_impact.py' '" +
@@ -118,7 +107,7 @@ TEST(BuildingImpact, ResponseGrowsWithSpeedAndFlowHeight) {
 
 TEST(BuildingImpact, ForceAfterTheSurgeHasTheHydrodynamicScale) {
     // A stiff elastic building (the scene's stiff_elastic, here at concrete's 30 GPa: the force's
-    // windows are those of 300 GPa within their scatter, README, at a third of the steps), a block
+    // windows are those of 300 GPa within their scatter, docs/measured.md, at a third of the steps), a block
     // 6 m long so that it still arrives over the window, and a frictionless ground so that the
     // block reaches the face at v rather than braked by the ground.
     const double v = 6.0, h = 3.0, rho = 1800.0;
