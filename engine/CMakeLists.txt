@@ -14,3 +14,15 @@ target_link_libraries(rubble_engine
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   set_source_files_properties(src/dem/pair_forces.cpp src/fem/hexahedron_forces.cpp PROPERTIES COMPILE_OPTIONS "-Wno-uninitialized")
 endif()
+# The build's identity (build_info.hpp): the commit header is rewritten at every build when the commit
+# changes (cmake/build_info.cmake), and only src/build_info.cpp reads it and the definitions below.
+set(RUBBLE_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(rubble_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${RUBBLE_GENERATED_DIR}/rubble_build_commit.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${RUBBLE_GENERATED_DIR}/rubble_build_commit.hpp
+  COMMENT "Reading the git commit")
+add_dependencies(rubble_engine rubble_build_commit)
+target_include_directories(rubble_engine PRIVATE ${RUBBLE_GENERATED_DIR})
+set_source_files_properties(src/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RUBBLE_VERSION=\"${PROJECT_VERSION}\";RUBBLE_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";RUBBLE_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")

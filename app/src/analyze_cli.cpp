@@ -120,7 +120,7 @@ Subcommand addAnalyzeCommand(CLI::App& app) {
     cli->add_option("results", a->results, "results directory (RESULTS/*/summary.json, RESULTS/runs/*/summary.json) or a CSV "
                                            "with v,h,rho,drift_ratio_rear,d_wall,d_column[,probability]")
         ->required();
-    cli->add_option("--out", a->out, "output directory (default: RESULTS/analysis, or 'analysis' beside the CSV)");
+    cli->add_option("-o,--out", a->out, "output directory (default: RESULTS/analysis, or 'analysis' beside the CSV)");
     cli->add_option("--weights", a->weights, "exceedance probabilities from case counts or assigned probabilities")
         ->check(CLI::IsMember({"counts", "probability"}))
         ->capture_default_str();
@@ -142,8 +142,8 @@ Subcommand addAnalyzeCommand(CLI::App& app) {
     cli->add_option("--loess-normalise", a->loess_normalise, "scaling of (h, v) before distances")
         ->check(CLI::IsMember({"std", "range", "none"}))
         ->capture_default_str();
-    cli->add_flag("--no-plots", a->no_plots, "skip the PNG figures");
-    cli->add_flag("--quiet", a->quiet, "print nothing on success");
+    addNoPlotsFlag(cli, a->no_plots, "skip the PNG figures");
+    cli->add_flag("-q,--quiet", a->quiet, "print nothing on success");
     return {cli, [a] { return analyzeCommand(*a); }};
 }
 

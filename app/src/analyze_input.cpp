@@ -1,5 +1,7 @@
 // Reads the cases of `rubble analyze` (issue "Analysis", item 1): run directories' summary.json
 // (DESIGN.md "Run directory": sample {v, h, rho[, probability]}, response {drift_ratio_rear, d_wall, d_column}) or a CSV.
+#include "rubble/app/json_identity.hpp"
+#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/analyze_input.hpp"
 
 #include "rubble/analysis/case_table_csv.hpp"
@@ -67,6 +69,7 @@ ImpactCase readRunSummary(const fs::path& file, const std::string& id, std::opti
     } catch (const nlohmann::json::parse_error& e) {
         throw SceneError(name + ": not valid JSON (" + e.what() + ")");
     }
+    requireFormat(summary, io::kSummaryFormat, file);
     if (summary.contains("stable") && summary["stable"] == false)
         throw sceneError(name, "stable", "false", "the run did not finish stably, so its response is no result; rerun it or move it out");
     const nlohmann::json& sample = objectAt(summary, "sample", name);

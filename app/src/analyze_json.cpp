@@ -1,5 +1,7 @@
 // analysis.json of `rubble analyze` (DESIGN.md: cases, curves, exceedance, surface), every number of the
 // analysis; non-finite or missing values are null.
+#include "rubble/app/json_identity.hpp"
+#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/analyze_output.hpp"
 
 #include "rubble/analysis/published_values.hpp"
@@ -133,9 +135,10 @@ std::string analysisJson(const CampaignAnalysis& a, const AnalysisInputLabel& in
         {"sampled_range", {{"v_min", o.range.v_min}, {"v_max", o.range.v_max}, {"h_min", o.range.h_min}, {"h_max", o.range.h_max}}},
         {"reference_scales", {{"h0", o.scales.h0}, {"v0", o.scales.v0}, {"g", o.scales.g}}},
         {"units", {{"rhov2", "kPa"}, {"hv", "m^2/s"}, {"hv2", "m^3/s^2"}, {"h", "m"}, {"v", "m/s"}}}};
-    const json out = {{"input", input.path},  {"input_notes", input.notes}, {"options", options}, {"cases", cases},
+    json out = {{"input", input.path},  {"input_notes", input.notes}, {"options", options}, {"cases", cases},
                       {"curves", curves},   {"exceedance", exceedance}, {"exceedance_intervals", intervals},
                       {"surface", surfaceJson(a.surface)}};
+    stampIdentity(out, io::kAnalysisFormat);
     return out.dump(1) + "\n";
 }
 

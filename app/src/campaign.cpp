@@ -148,7 +148,7 @@ std::string minutes(double seconds) {
     return buffer;
 }
 
-/// One line per finished sample, and on a terminal the campaign's bar with its ETA below them.
+/// One line per finished sample, and on a terminal the campaign's bar with its ETA below them (stderr).
 class CampaignProgress {
 public:
     CampaignProgress(int total, int done, bool quiet, bool bar)
@@ -172,17 +172,17 @@ public:
         } else {
             line << "no result: " << run.failure << " (" << numberText(run.wall_seconds) << " s)";
         }
-        std::cout << (bar_ ? "\r\033[K" : "") << line.str() << "\n";
+        std::cerr << (bar_ ? "\r\033[K" : "") << line.str() << "\n";
         if (bar_) drawBar();
-        std::cout << std::flush;
+        std::cerr << std::flush;
     }
     void start() {
         std::lock_guard lock(mutex_);
         if (bar_) drawBar();
-        std::cout << std::flush;
+        std::cerr << std::flush;
     }
     void finish() {
-        if (bar_) std::cout << "\n" << std::flush;
+        if (bar_) std::cerr << "\n" << std::flush;
     }
 
 private:
@@ -193,8 +193,8 @@ private:
         for (int k = 0; k < static_cast<int>(fraction * width); ++k) bar[static_cast<std::size_t>(k)] = '=';
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         const int left = total_ - done_;
-        std::cout << "\r[" << bar << "] " << done_ << "/" << total_ << " samples";
-        if (ran_ > 0) std::cout << ", ETA " << minutes(elapsed / ran_ * left);
+        std::cerr << "\r[" << bar << "] " << done_ << "/" << total_ << " samples";
+        if (ran_ > 0) std::cerr << ", ETA " << minutes(elapsed / ran_ * left);
     }
     std::mutex mutex_;
     int total_, done_, ran_ = 0;

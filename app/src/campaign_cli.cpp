@@ -42,12 +42,12 @@ Subcommand addCampaignCommand(CLI::App& app) {
     c->add_option("--method", a->options.method, "gf | lhs | mcs")->capture_default_str();
     c->add_option("--seed", a->options.seed, "seed of LHS and MCS")->capture_default_str();
     c->add_option("--set", a->options.sets, "key=value override of every run (after the preset's resolution)");
-    c->add_option("--out", a->out, "campaign directory")->capture_default_str();
+    c->add_option("-o,--out", a->out, "campaign directory")->capture_default_str();
     c->add_flag("--resume", a->options.resume, "continue a killed campaign: run only the samples without a complete run directory");
-    c->add_option("--jobs", a->options.jobs, "runs at once, each with its share of the threads")->capture_default_str();
-    c->add_option("--threads", a->options.threads, "threads in all (default: every core)")->check(CLI::Range(1, 4096));
-    c->add_flag("--quiet", a->options.quiet, "no progress");
-    c->add_flag("--no-plots", a->no_plots, "no Fig. 11-13 plots");
+    c->add_option("-j,--jobs", a->options.jobs, "runs at once, each with its share of the threads")->capture_default_str();
+    c->add_option("-t,--threads", a->options.threads, "threads in all (default: every core)")->check(CLI::Range(1, 4096));
+    c->add_flag("-q,--quiet", a->options.quiet, "no progress");
+    addNoPlotsFlag(c, a->no_plots, "no Fig. 11-13 plots");
     return {c, [a] { return campaignCommand(*a); }};
 }
 

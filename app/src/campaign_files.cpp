@@ -1,4 +1,6 @@
 // Run records, campaign.h5, and the campaign's analysis and report.md.
+#include "rubble/app/json_identity.hpp"
+#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/campaign_files.hpp"
 
 #include "rubble/analysis/campaign_analysis.hpp"
@@ -60,6 +62,11 @@ RunRecord readRunRecord(const fs::path& run) {
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(readWhole(file));
+    } catch (const std::exception& e) {
+        throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
+    }
+    requireFormat(j, io::kSummaryFormat, file);
+    try {
         r.stable = j.at("stable").get<bool>();
         if (!r.stable) r.failure = "unstable: " + j.value("instability", std::string("(no reason given)"));
         const auto& resp = j.at("response");
@@ -89,7 +96,7 @@ void writeCampaignH5(const fs::path& file, const std::vector<CampaignSample>& sa
                                             "response/eroded_elements",  "response/peak_impact_force", "damage/state",
                                             "damage/vulnerability",      "run/stable",      "run/steps",
                                             "run/wall_seconds",          "run/digest_high", "run/digest_low"};
-    io::TimeseriesWriter h5(file, names);
+    io::TimeseriesWriter h5(file, names, io::kCampaignFormat);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t k = 0; k < samples.size(); ++k) {
         const CampaignSample& s = samples[k];

@@ -1,6 +1,7 @@
 // [fem] of a scene file: materials by name, structured hexahedral blocks as parts (their coincident
 // nodes merged, so blocks that touch are one mesh), boundary conditions, loads and node monitors.
 #include "rubble/app/fem_scene.hpp"
+#include "rubble/engine/number_text.hpp"
 
 #include "rubble/engine/fem/beam_in_solid.hpp"
 #include "rubble/engine/fem/beam_parts.hpp"
@@ -36,9 +37,18 @@ MaterialTable readMaterials(std::vector<TableReader> tables) {
         if (type == "cscm") {
             // MAT_159 from f'c and the aggregate size (physics.md §1.8 fits); E and nu follow from f'c.
             materials::CscmParameters c;
+            // SI like every key: f'c in Pa, the aggregate size in m; a value in the old MPa or mm is refused.
+            const double fc = t.number("fc", 28e6);
+            if (fc >= 20.0 && fc <= 58.0)
+                t.fail("fc", numberText(fc), "fc is in Pa: " + numberText(fc) + " MPa is fc = " + numberText(fc) + "e6");
+            if (!(fc >= 20e6 && fc <= 58e6))
+                t.fail("fc", numberText(fc), "must lie in [2e7, 5.8e7] Pa (20-58 MPa, the range of the CSCM default-parameter fits)");
+            const double aggregate = t.number("aggregate_size", 0.019, Range::positive());
+            if (aggregate >= 1.0)
+                t.fail("aggregate_size", numberText(aggregate),
+                       "aggregate_size is in m: " + numberText(aggregate) + " mm is aggregate_size = " + numberText(aggregate / 1e3));
             try {
-                c = materials::cscmDefaults(t.number("fc", 28.0, Range::closed(20.0, 58.0)),
-                                            t.number("aggregate_size", 19.0, Range::positive()), rho);
+                c = materials::cscmDefaults(fc / 1e6, aggregate * 1e3, rho);
             } catch (const std::invalid_argument& e) {
                 t.fail("fc", "", e.what());
             }

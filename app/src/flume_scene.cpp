@@ -176,7 +176,8 @@ nlohmann::json FlumeRecorder::finish(const Scene& scene, const std::filesystem::
     std::vector<double> smooth = force_;
     if (time_.size() > 2) smooth = analysis::lowPass(force_, (time_.back() - time_.front()) / static_cast<double>(time_.size() - 1),
                                                      layout_.low_pass_hz);
-    io::TimeseriesWriter out(run_dir / "flume.h5", {"time", "barrier_force", "barrier_force_smoothed", "front_position", "front_velocity"});
+    io::TimeseriesWriter out(run_dir / "flume.h5", {"time", "barrier_force", "barrier_force_smoothed", "front_position", "front_velocity"},
+                             io::kFlumeFormat);
     out.describe("barrier_force", "meaning", "normal force of the particles on the barrier, mean over the output interval, N");
     out.describe("barrier_force_smoothed", "meaning", "barrier_force through the FFT low-pass (low_pass_cutoff Hz), N");
     out.describe("front_position", "meaning", "flow front, m down the channel from its top end");

@@ -1,8 +1,9 @@
 // The `rubble` executable: subcommands over the engine and the study's workflow (run, sample,
 // analyze, mesh, material-test, campaign; convergence comes with its issue).
-// Exit 0 on success, 2 on bad input (one line naming the file, key and value), 1 on other errors.
+// `rubble --version` prints the build (build_info.hpp). Exit 0 on success, 2 on bad input (one line naming the file, key and value), 1 on other errors.
 #include "rubble/app/scene_error.hpp"
 #include "rubble/app/subcommand.hpp"
+#include "rubble/engine/build_info.hpp"
 
 #include <malloc.h>
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     CLI::App app{"rubble: CPU DEM-FEM solver for debris avalanches striking RC buildings"};
+    app.set_version_flag("--version", [] { return rubble::versionText(); }, "print the version, commit, build type, compiler and SIMD width");
     app.require_subcommand(1);
     const rubble::app::Subcommand commands[] = {rubble::app::addRunCommand(app), rubble::app::addSampleCommand(app),
                                                 rubble::app::addAnalyzeCommand(app),

@@ -25,7 +25,7 @@ struct MaterialTestArguments {
     MaterialTestPath path;
     MaterialTestConcrete concrete;
     bool fc_given = false, aggregate_size_given = false;
-    bool no_plot = false, quiet = false;
+    bool no_plots = false, quiet = false;
 };
 
 constexpr auto number = formatNumber;
@@ -66,13 +66,13 @@ int materialTestCommand(const MaterialTestArguments& a) {
     const std::string png = std::filesystem::path(a.out).replace_extension(".png").string();
     const std::string name =
         materialTestTakesConcrete(a.material) ? a.material + " f'c " + number(a.concrete.fc / 1e6) + " MPa" : a.material;
-    if (!a.no_plot) runPlotScript("plot_material_test.py", {a.out, png, name + ", " + a.path.path});
+    if (!a.no_plots) runPlotScript("plot_material_test.py", {a.out, png, name + ", " + a.path.path});
     if (!a.quiet) {
         double peak = 0.0;
         for (const auto& r : result.rows)
             if (std::abs(r.stress) > std::abs(peak)) peak = r.stress;
         std::cout << "rubble material-test: " << name << ", " << a.path.path << ", " << result.rows.size()
-                  << " increments -> " << a.out << (a.no_plot ? "" : ", " + png) << "\n";
+                  << " increments -> " << a.out << (a.no_plots ? "" : ", " + png) << "\n";
         std::printf("  peak stress %.6g Pa, final plastic strain %.6g%s", peak, result.plastic_strain,
                     result.eroded ? ", eroded" : "");
         if (result.unconverged > 0) std::printf(", %d increments short of the stress targets", result.unconverged);
@@ -94,7 +94,7 @@ Subcommand addMaterialTestCommand(CLI::App& app) {
                   "uniaxial-compression | uniaxial-tension | uniaxial-strain | hydrostatic | triaxial | shear | cyclic "
                   "(default uniaxial-tension)")
         ->check(CLI::IsMember(materialTestPaths()));
-    c->add_option("--out", a->out, "CSV file (columns: time,strain,stress,pressure,damage); the plot goes next to it as .png")
+    c->add_option("-o,--out", a->out, "CSV file (columns: time,strain,stress,pressure,damage); the plot goes next to it as .png")
         ->required();
     c->add_option("--strain-rate", a->path.strain_rate, "rate of the controlled strain, 1/s (default 0: quasi-static)");
     c->add_option("--element-size", a->path.element_size, "characteristic length, m (default 0.1)");
@@ -107,8 +107,8 @@ Subcommand addMaterialTestCommand(CLI::App& app) {
                                     "cscm: compressive strength f'c, Pa, 20e6-58e6 (default 28e6; sets the default parameters)");
     CLI::Option* dagg = c->add_option("--aggregate-size", a->concrete.aggregate_size,
                                       "cscm: maximum aggregate size, m (default 0.019; sets the fracture energies)");
-    c->add_flag("--no-plot", a->no_plot, "write the CSV only");
-    c->add_flag("--quiet", a->quiet, "no summary");
+    addNoPlotsFlag(c, a->no_plots, "write the CSV only");
+    c->add_flag("-q,--quiet", a->quiet, "no summary");
     return {c, [a, fc, dagg] {
                 a->fc_given = fc->count() > 0;
                 a->aggregate_size_given = dagg->count() > 0;

@@ -2,6 +2,8 @@
 // the study's building from parameters (PAPER.md §8) to DIR/mesh.h5 + mesh.xdmf (ParaView) +
 // mesh_summary.json + mesh.png (front and side elevations, scripts/plots/plot_mesh.py), with counts
 // by component and the mesh quality printed.
+#include "rubble/app/json_identity.hpp"
+#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/building_scene.hpp"
 #include "rubble/app/plot_script.hpp"
 #include "rubble/app/scene_error.hpp"
@@ -23,7 +25,7 @@ namespace {
 struct MeshArguments {
     std::vector<std::string> overrides;
     std::string out;
-    bool no_plot = false, quiet = false;
+    bool no_plots = false, quiet = false;
 };
 
 int meshCommand(const MeshArguments& a) {
@@ -46,9 +48,10 @@ int meshCommand(const MeshArguments& a) {
     const std::filesystem::path dir(a.out);
     std::filesystem::create_directories(dir);
     io::writeMeshFile(dir / "mesh.h5", buildingMeshData(model), dir / "mesh.xdmf");
-    const nlohmann::json summary = buildingMeshSummary(model, element_size);
+    nlohmann::json summary = buildingMeshSummary(model, element_size);
+    stampIdentity(summary, io::kMeshSummaryFormat);
     io::writeFileAtomically(dir / "mesh_summary.json", summary.dump(2) + "\n");
-    if (!a.no_plot) runPlotScript("plot_mesh.py", {(dir / "mesh.h5").string(), (dir / "mesh.png").string()});
+    if (!a.no_plots) runPlotScript("plot_mesh.py", {(dir / "mesh.h5").string(), (dir / "mesh.png").string()});
     if (!a.quiet) {
         std::printf("rubble mesh: %zu hexahedra, %zu nodes, %zu rebar segments at element size %g m -> %s\n",
                     model.mesh.hexahedra.size(), static_cast<std::size_t>(summary["nodes"]),
@@ -72,9 +75,9 @@ Subcommand addMeshCommand(CLI::App& app) {
     auto a = std::make_shared<MeshArguments>();
     CLI::App* c = app.add_subcommand("mesh", "the RC building from parameters: hexahedra, rebar, node sets (mesh.h5 + .xdmf)");
     c->add_option("--set", a->overrides, "building.KEY=VALUE or mesh.element_size=H (m, default 0.1); repeatable");
-    c->add_option("--out", a->out, "output directory (mesh.h5, mesh.xdmf, mesh_summary.json)")->required();
-    c->add_flag("--no-plot", a->no_plot, "no mesh.png");
-    c->add_flag("--quiet", a->quiet, "no summary");
+    c->add_option("-o,--out", a->out, "output directory (mesh.h5, mesh.xdmf, mesh_summary.json)")->required();
+    addNoPlotsFlag(c, a->no_plots, "no mesh.png");
+    c->add_flag("-q,--quiet", a->quiet, "no summary");
     return {c, [a] { return meshCommand(*a); }};
 }
 

@@ -4,14 +4,12 @@
 #include "rubble/app/subcommand.hpp"
 #include "rubble/engine/simulation.hpp"
 
-#include <unistd.h>
 
 #include <iostream>
 #include <memory>
 
 namespace rubble::app {
 
-bool showProgress(bool quiet) { return !quiet && isatty(STDOUT_FILENO); }
 
 namespace {
 
@@ -55,9 +53,9 @@ Subcommand addRunCommand(CLI::App& app) {
     CLI::App* run = app.add_subcommand("run", "run one scene to a run directory");
     run->add_option("scene", a->scene_path, "scene file (TOML)")->required();
     run->add_option("--set", a->overrides, "override a scene key: --set particles.count=5000 (repeatable)");
-    run->add_option("--threads", a->options.threads, "worker threads (default: all)")->check(CLI::Range(1, 1024));
-    run->add_option("--out", a->out_dir, "run directory (default: out/<scene name>)");
-    run->add_flag("--quiet", a->quiet, "no progress output");
+    run->add_option("-t,--threads", a->options.threads, "worker threads (default: all)")->check(CLI::Range(1, 1024));
+    run->add_option("-o,--out", a->out_dir, "run directory (default: out/<scene name>)");
+    run->add_flag("-q,--quiet", a->quiet, "no progress output");
     run->add_flag("--explain", a->options.explain, "print the pipeline and time step, then stop");
     return {run, [a] { return runCommand(*a); }};
 }

@@ -1,4 +1,6 @@
 // `rubble run`: output sink (timeseries, fields, progress bar), summary.json, final CSV.
+#include "rubble/app/json_identity.hpp"
+#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/run_command.hpp"
 
 #include "rubble/app/progress_bar.hpp"
@@ -317,6 +319,7 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
 
     const EnergySnapshot& e = scene.energy.current;
     nlohmann::json j;
+    stampIdentity(j, io::kSummaryFormat);
     j["scene"] = scene.name;
     j["steps"] = outcome.steps;
     if (loaded.sample.given) j["sample"] = {{"v", loaded.sample.v}, {"h", loaded.sample.h}, {"rho", loaded.sample.rho}};

@@ -160,10 +160,10 @@ Subcommand addSampleCommand(CLI::App& app) {
     c->add_option("--method", a->method, "gf | sobol | lhs | mcs (default gf)")->check(CLI::IsMember({"gf", "sobol", "lhs", "mcs"}));
     c->add_option("--n", a->n, "number of points (default 134)");
     c->add_option("--seed", a->seed, "seed of MCS, LHS and scrambled Sobol (default 1)");
-    c->add_option("--out", a->out, "CSV file (columns: variables, probability); with --compare a folder");
+    c->add_option("-o,--out", a->out, "CSV file (columns: variables, probability); with --compare a folder");
     c->add_option("--variables", a->variables, "TOML file of [[variables]] (default: the study's v, h, rho)");
     c->add_flag("--json", a->json, "print {method, n, d_gf, moment_errors} as JSON on the last line");
-    c->add_flag("--quiet", a->quiet, "no summary");
+    c->add_flag("-q,--quiet", a->quiet, "no summary");
     c->add_option("--integration-points", a->integration_points,
                   "points of the Voronoi integration (default 2^21; 2^17 with --compare)")
         ->check(CLI::Range(std::size_t{1}, kMaxIntegrationPoints));
@@ -176,7 +176,7 @@ Subcommand addSampleCommand(CLI::App& app) {
     c->add_option("--lhs", a->lhs, "random | centred Latin hypercube (default random)")->check(CLI::IsMember({"random", "centred"}));
     c->add_flag("--scramble", a->scramble, "scramble the Sobol points (linear matrix scramble + digital shift, from --seed)");
     c->add_option("--skip", a->skip, "Sobol points skipped after the origin (default 0)");
-    c->add_option("--threads", a->threads, "worker threads (default: all)")->check(CLI::Range(1, 1024));
+    c->add_option("-t,--threads", a->threads, "worker threads (default: all)")->check(CLI::Range(1, 1024));
     c->add_flag("--compare", a->compare, "compare every method over --n-values (MCS and LHS over --seeds)");
     c->add_option("--n-values", a->n_values, "n of the comparison (default 16,32,64,128,134,256,512)")->delimiter(',');
     c->add_option("--seeds", a->seeds, "MCS and LHS draws per n in the comparison (default 50)")->check(CLI::Range(1, 10000));

@@ -108,7 +108,8 @@ TEST(CliAnalyze, OutputsAreByteIdenticalRunToRun) {
 }
 
 nlohmann::json runSummary(const rubble::analysis::ImpactCase& c, bool stable = true) {
-    return {{"scene", "building_impact"},
+    return {{"format", "rubble-summary-1"},
+            {"scene", "building_impact"},
             {"stable", stable},
             {"sample", {{"v", c.v}, {"h", c.h}, {"rho", c.rho}, {"probability", c.probability}}},
             {"response", {{"drift_ratio_rear", c.drift_ratio_rear}, {"d_wall", c.d_wall}, {"d_column", c.d_column}, {"eroded_elements", 0}}}};
@@ -181,6 +182,26 @@ TEST(CliAnalyze, NullResponseInARunSummaryIsRefusedNamingTheFile) {
     writeFile(summary, broken.dump());
     expectRefused(runRubble(dir, "analyze " + quoted(results.string()) + " --no-plots"),
                   {summary.string(), "response.d_column = null", "not a finite number"});
+}
+
+TEST(CliAnalyze, RunSummaryOfAnUnknownFormatIsRefusedNamingTheWriter) {
+    const fs::path dir = freshFolder();
+    const auto cases = rubble::test::syntheticCampaign({5, 3, 0.25});
+    const fs::path results = resultsDirectory(dir, cases);
+    const fs::path summary = results / "runs" / "0002" / "summary.json";
+    nlohmann::json newer = runSummary(cases[1]);
+    newer["format"] = "rubble-summary-7";
+    newer["rubble_version"] = "9.0.0";
+    newer["rubble_commit"] = "feedfacecafe";
+    writeFile(summary, newer.dump());
+    expectRefused(runRubble(dir, "analyze " + quoted(results.string()) + " --no-plots"),
+                  {summary.string(), "format \"rubble-summary-7\" is not one", "reads \"rubble-summary-1\"",
+                   "written by rubble 9.0.0 (commit feedfacecafe)"});
+    nlohmann::json bare = runSummary(cases[1]);
+    bare.erase("format");
+    writeFile(summary, bare.dump());
+    expectRefused(runRubble(dir, "analyze " + quoted(results.string()) + " --no-plots"),
+                  {summary.string(), "names no format"});
 }
 
 TEST(CliAnalyze, UnstableRunIsRefusedNamingTheFile) {

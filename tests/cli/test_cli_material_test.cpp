@@ -36,7 +36,7 @@ TEST(CliMaterialTest, SteelUniaxialTensionWritesTheContractColumns) {
 TEST(CliMaterialTest, StrainRateRaisesTheYieldByCowperSymonds) {
     const fs::path dir = freshFolder();
     const CliResult r = runRubble(dir, "material-test --material steel --path uniaxial-tension --strain-rate 10 "
-                                       "--max-strain 0.01 --increments 100 --no-plot --quiet --out f.csv");
+                                       "--max-strain 0.01 --increments 100 --no-plots --quiet --out f.csv");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::string header;
     const auto rows = readCsv(dir / "f.csv", header);
@@ -52,7 +52,7 @@ TEST(CliMaterialTest, EveryPathRunsForEveryMaterial) {
     for (const char* material : {"elastic", "steel", "cscm"})
         for (const char* path : {"uniaxial-compression", "uniaxial-tension", "uniaxial-strain", "hydrostatic", "triaxial",
                                  "shear", "cyclic"}) {
-            const CliResult r = runRubble(dir, std::string("material-test --quiet --no-plot --increments 20 --material ") +
+            const CliResult r = runRubble(dir, std::string("material-test --quiet --no-plots --increments 20 --material ") +
                                                    material + " --path " + path + " --confinement 1e8 --out x.csv");
             ASSERT_EQ(r.exit_code, 0) << material << " " << path << ": " << r.err;
             std::string header;
@@ -65,7 +65,7 @@ TEST(CliMaterialTest, EveryPathRunsForEveryMaterial) {
 TEST(CliMaterialTest, CscmUniaxialCompressionPeaksAtTheSurfaceStrengthAndSoftens) {
     // f'c = 28 MPa defaults: the generated surface (with its initial cap) gives 28.0 MPa in TXC.
     const fs::path dir = freshFolder();
-    const CliResult r = runRubble(dir, "material-test --quiet --no-plot --material cscm --path uniaxial-compression "
+    const CliResult r = runRubble(dir, "material-test --quiet --no-plots --material cscm --path uniaxial-compression "
                                        "--max-strain 0.006 --out c.csv");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::string header;
@@ -92,7 +92,7 @@ TEST(CliMaterialTest, CscmFcSetsTheDefaultParametersAndTheirStrength) {
     }
     const double implied = 0.5 * (lo + hi);
     const fs::path dir = freshFolder();
-    const CliResult r = runRubble(dir, "material-test --no-plot --material cscm --fc 40e6 --path uniaxial-compression "
+    const CliResult r = runRubble(dir, "material-test --no-plots --material cscm --fc 40e6 --path uniaxial-compression "
                                        "--max-strain 0.006 --out c.csv");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "f'c 40 MPa"));
@@ -108,7 +108,7 @@ TEST(CliMaterialTest, CscmAggregateSizeSetsTheCompressiveFractureEnergy) {
     // Crack band: element size (0.1 m) times the whole area under sigma-eps is G_fc of the set (Dagg 32 mm).
     const double gfc = rubble::materials::cscmDefaults(28.0, 32.0, 2400.0).gfc;
     const fs::path dir = freshFolder();
-    const CliResult r = runRubble(dir, "material-test --quiet --no-plot --material cscm --aggregate-size 0.032 "
+    const CliResult r = runRubble(dir, "material-test --quiet --no-plots --material cscm --aggregate-size 0.032 "
                                        "--path uniaxial-compression --max-strain 0.03 --increments 3000 --out c.csv");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::string header;
@@ -124,7 +124,7 @@ TEST(CliMaterialTest, CscmAggregateSizeSetsTheCompressiveFractureEnergy) {
 
 TEST(CliMaterialTest, ElasticUniaxialStressHasSlopeE) {
     const fs::path dir = freshFolder();
-    ASSERT_EQ(runRubble(dir, "material-test --quiet --no-plot --material elastic --path uniaxial-compression "
+    ASSERT_EQ(runRubble(dir, "material-test --quiet --no-plots --material elastic --path uniaxial-compression "
                              "--max-strain 0.001 --increments 10 --out e.csv")
                   .exit_code,
               0);

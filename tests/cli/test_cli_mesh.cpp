@@ -59,7 +59,7 @@ TEST(CliMesh, WritesTheMeshFilesAndTheSummaryContract) {
 
 TEST(CliMesh, AnOpeningRemovesItsVolume) {
     const fs::path dir = freshFolder();
-    const auto r = runRubble(dir, "mesh --quiet --no-plot --set mesh.element_size=0.2 --set "
+    const auto r = runRubble(dir, "mesh --quiet --no-plots --set mesh.element_size=0.2 --set "
                                   "'building.openings=[{wall=\"front\", storey=1, bay=0, offset=0.7, sill=0.8, width=1.1, height=1.3}]' "
                                   "--out " + quoted((dir / "m").string()));
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -94,7 +94,7 @@ TEST(CliMesh, BuildingSceneRunsTheParametricModelWithTheFoundationFixed) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(readText(dir / "run" / "summary.json"));
     EXPECT_TRUE(j["stable"].get<bool>());
-    const auto m = runRubble(dir, "mesh --quiet --no-plot --set mesh.element_size=0.1 --out " + quoted((dir / "m").string()));
+    const auto m = runRubble(dir, "mesh --quiet --no-plots --set mesh.element_size=0.1 --out " + quoted((dir / "m").string()));
     ASSERT_EQ(m.exit_code, 0) << m.err;
     const auto mesh = nlohmann::json::parse(readText(dir / "m" / "mesh_summary.json"));
     EXPECT_EQ(j["elements"].get<std::size_t>(), mesh["elements"].get<std::size_t>());

@@ -76,12 +76,17 @@ TEST(CliRunFem, BadFiniteElementInputExitsTwoNamingTheKey) {
     std::string cscm = readText(kRebar);
     const std::string elastic = "type = \"elastic\"\ndensity = 2400.0\nyoung = 30e9\npoisson = 0.2";
     ASSERT_NE(cscm.find(elastic), std::string::npos);
-    cscm.replace(cscm.find(elastic), elastic.size(), "type = \"cscm\"\ndensity = 2400.0\nfc = 28.0");
+    cscm.replace(cscm.find(elastic), elastic.size(), "type = \"cscm\"\ndensity = 2400.0\nfc = 28e6");
     writeFile(dir / "cscm.toml", cscm);
     const std::string scene = quoted((dir / "cscm.toml").string());
     expectRefused(runRubble(dir, "run " + scene + " --set fem.beam_lines.0.material=\"concrete\"" + out),
                   {"fem.beam_lines.0.material", "solid-only"});
-    expectRefused(runRubble(dir, "run " + scene + " --set fem.materials.0.fc=70" + out), {"fem.materials.0.fc", "70"});
+    expectRefused(runRubble(dir, "run " + scene + " --set fem.materials.0.fc=70e6" + out), {"fem.materials.0.fc", "7e+07", "[2e7, 5.8e7] Pa"});
+    // SI like every key: f'c in Pa and the aggregate size in m; the old MPa and mm are refused with the new spelling.
+    expectRefused(runRubble(dir, "run " + scene + " --set fem.materials.0.fc=28" + out),
+                  {"fem.materials.0.fc = 28", "fc is in Pa", "fc = 28e6"});
+    expectRefused(runRubble(dir, "run " + scene + " --set fem.materials.0.aggregate_size=19" + out),
+                  {"fem.materials.0.aggregate_size = 19", "in m", "aggregate_size = 0.019"});
     expectRefused(runRubble(dir, "run " + scene + " --set fem.materials.0.pre_damage=1" + out), {"fem.materials.0.pre_damage"});
     expectRefused(runRubble(dir, "run " + scene + " --set fem.materials.0.recov=5" + out), {"RECOV", "[10, 11]"});
 }

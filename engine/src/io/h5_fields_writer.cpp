@@ -1,10 +1,12 @@
 // FieldsWriter on the HDF5 C API: one group per snapshot (particles, mesh/), indexed by an XDMF 3 file;
 // von Mises stress sqrt(3 J2), pressure -tr(sigma)/3 of the alive elements for display.
 #include "rubble/engine/io/fields_writer.hpp"
+#include "rubble/engine/io/file_format.hpp"
 
 #include "rubble/engine/io/atomic_file.hpp"
 
 #include "h5_handle.hpp"
+#include "h5_identity.hpp"
 
 #include <array>
 #include <cmath>
@@ -181,6 +183,7 @@ struct FieldsWriter::Impl {
             : h5_path(h5), xdmf_path(xdmf), tmp_path(temporaryPath(h5)),
               file(H5Fcreate(tmp_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose) {
         if (file.get() < 0) throw std::runtime_error("cannot create HDF5 file '" + tmp_path.string() + "'");
+        writeFileIdentity(file.get(), kFieldsFormat, tmp_path);
     }
 
     void requireOpen() const {

@@ -3,8 +3,10 @@
 #include "rubble/engine/io/mesh_file.hpp"
 
 #include "rubble/engine/io/atomic_file.hpp"
+#include "rubble/engine/io/file_format.hpp"
 
 #include "h5_handle.hpp"
+#include "h5_identity.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -123,23 +125,11 @@ void writeDataset(hid_t file, const fs::path& tmp, const char* name, hid_t file_
             std::string("cannot write dataset '") + name + "'");
 }
 
-/// The root attribute "format": a fixed-length ASCII string.
-void writeFormat(hid_t file, const fs::path& tmp) {
-    H5Id type(require(H5Tcopy(H5T_C_S1), tmp, "string type"), H5Tclose);
-    require(H5Tset_size(type.get(), kMeshFormat.size()), tmp, "string type");
-    require(H5Tset_strpad(type.get(), H5T_STR_NULLTERM), tmp, "string type");
-    H5Id space(require(H5Screate(H5S_SCALAR), tmp, "dataspace"), H5Sclose);
-    H5Id attribute(require(H5Acreate2(file, "format", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), tmp,
-                           "cannot create attribute 'format'"),
-                   H5Aclose);
-    require(H5Awrite(attribute.get(), type.get(), kMeshFormat.data()), tmp, "cannot write attribute 'format'");
-}
-
 void writeH5(const fs::path& tmp, const MeshData& mesh) {
     H5Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
     if (file.get() < 0) throw std::runtime_error("cannot create HDF5 file '" + tmp.string() + "'");
     const hid_t f = file.get();
-    writeFormat(f, tmp);
+    writeFileIdentity(f, kMeshFormat, tmp);
     writeDataset(f, tmp, "nodes", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, mesh.nodes.size(), 3, mesh.nodes.data());
     writeDataset(f, tmp, "hexahedra", H5T_STD_U32LE, H5T_NATIVE_UINT32, mesh.hexahedra.size(), 8,
                  mesh.hexahedra.data());
@@ -302,13 +292,11 @@ public:
     }
 
     void checkFormat() const {
-        if (H5Aexists(file_.get(), "format") <= 0) {
-            fail("lacks the root attribute 'format' (expected \"" + std::string(kMeshFormat) +
-                 "\"); is this a rubble mesh file?");
-        }
-        const std::string format = readStringAttribute("format");
+        const std::string format = readStringAttribute(file_.get(), "format", path_);
         if (format != kMeshFormat) {
-            fail("root attribute 'format' is \"" + format + "\", expected \"" + std::string(kMeshFormat) + "\"");
+            std::string writer = readStringAttribute(file_.get(), "rubble_version", path_);
+            if (!writer.empty()) writer = "rubble " + writer + " (commit " + readStringAttribute(file_.get(), "rubble_commit", path_) + ")";
+            requireFormat(path_, format, kMeshFormat, writer);
         }
     }
 
@@ -476,39 +464,6 @@ private:
             default:
                 return "non-numeric";
         }
-    }
-
-    /// A scalar string attribute of the root, fixed or variable length; trailing NULs and spaces dropped.
-    std::string readStringAttribute(const char* name) const {
-        const std::string at = std::string("root attribute '") + name + "' ";
-        H5Id attribute(H5Aopen(file_.get(), name, H5P_DEFAULT), H5Aclose);
-        if (attribute.get() < 0) fail(at + "cannot be opened");
-        H5Id type(H5Aget_type(attribute.get()), H5Tclose);
-        H5Id space(H5Aget_space(attribute.get()), H5Sclose);
-        if (type.get() < 0 || space.get() < 0) fail(at + "cannot be read");
-        if (H5Tget_class(type.get()) != H5T_STRING || H5Sget_simple_extent_npoints(space.get()) != 1)
-            fail(at + "is not a single string (expected \"" + std::string(kMeshFormat) + "\")");
-        std::string value;
-        const htri_t variable = H5Tis_variable_str(type.get());
-        if (variable < 0) fail(at + "cannot be read");
-        if (variable > 0) {
-            H5Id memory(H5Tcopy(H5T_C_S1), H5Tclose);
-            H5Tset_size(memory.get(), H5T_VARIABLE);
-            char* text = nullptr;
-            if (H5Aread(attribute.get(), memory.get(), &text) < 0) fail(at + "cannot be read");
-            if (text != nullptr) value = text;
-            H5Dvlen_reclaim(memory.get(), space.get(), H5P_DEFAULT, &text);
-        } else {
-            const std::size_t size = H5Tget_size(type.get());
-            std::vector<char> text(size + 1, '\0');
-            H5Id memory(H5Tcopy(H5T_C_S1), H5Tclose);
-            H5Tset_size(memory.get(), size + 1);
-            H5Tset_strpad(memory.get(), H5T_STR_NULLTERM);
-            if (H5Aread(attribute.get(), memory.get(), text.data()) < 0) fail(at + "cannot be read");
-            value.assign(text.data(), std::strlen(text.data()));
-        }
-        while (!value.empty() && (value.back() == ' ' || value.back() == '\0')) value.pop_back();
-        return value;
     }
 
     fs::path path_;

@@ -4,6 +4,7 @@
 #include "rubble/engine/io/atomic_file.hpp"
 
 #include "h5_handle.hpp"
+#include "h5_identity.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -70,7 +71,8 @@ struct TimeseriesWriter::Impl {
     std::vector<H5Id> datasets;  // declared after file: closed before it
 };
 
-TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, std::vector<std::string> series_names) {
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, std::vector<std::string> series_names,
+                                   std::string_view format) {
     if (series_names.empty())
         throw std::invalid_argument("timeseries '" + path.string() + "' needs at least one series");
     for (const std::string& name : series_names) {
@@ -79,6 +81,7 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, std::vecto
     }
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     impl_ = std::make_unique<Impl>(path, series_names);
+    writeFileIdentity(impl_->file.get(), format, impl_->tmp_path);
 }
 
 TimeseriesWriter::~TimeseriesWriter() {
@@ -105,13 +108,7 @@ void TimeseriesWriter::describe(const std::string& series, const std::string& ke
         throw std::invalid_argument("timeseries '" + impl_->path.string() + "' has no series '" + series + "'");
     const hid_t dataset = impl_->datasets[static_cast<std::size_t>(it - impl_->names.begin())].get();
     const std::filesystem::path& file = impl_->tmp_path;
-    H5Id type(require(H5Tcopy(H5T_C_S1), file, "string type"), H5Tclose);
-    require(H5Tset_size(type.get(), std::max<std::size_t>(1, value.size())), file, "string size");
-    H5Id space(require(H5Screate(H5S_SCALAR), file, "dataspace"), H5Sclose);
-    H5Id attribute(require(H5Acreate2(dataset, key.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), file,
-                           "cannot create attribute '" + key + "' of '" + series + "'"),
-                   H5Aclose);
-    require(H5Awrite(attribute.get(), type.get(), value.c_str()), file, "cannot write attribute '" + key + "'");
+    writeStringAttribute(dataset, key.c_str(), value, file);
 }
 
 void TimeseriesWriter::close() {

@@ -1,5 +1,6 @@
 // mesh.h5 + mesh.xdmf: exact round trip, the XDMF index, and the reader's refusals (each message
 // names the file and the dataset), with broken files made through the HDF5 C API.
+#include "rubble/engine/build_info.hpp"
 #include "rubble/engine/io/atomic_file.hpp"
 #include "rubble/engine/io/mesh_file.hpp"
 
@@ -100,16 +101,30 @@ std::size_t countOf(const std::string& text, const std::string& needle) {
 
 // --- making files through the HDF5 C API -------------------------------------------------------
 
-void writeFormatAttribute(hid_t file, const char* format) {
+void writeStringAttribute(hid_t file, const char* name, const char* value) {
     const hid_t type = H5Tcopy(H5T_C_S1);
-    H5Tset_size(type, std::strlen(format));
+    H5Tset_size(type, std::strlen(value));
     const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t attribute = H5Acreate2(file, "format", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t attribute = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
     ASSERT_GE(attribute, 0);
-    EXPECT_GE(H5Awrite(attribute, type, format), 0);
+    EXPECT_GE(H5Awrite(attribute, type, value), 0);
     H5Aclose(attribute);
     H5Sclose(space);
     H5Tclose(type);
+}
+
+void writeFormatAttribute(hid_t file, const char* format) { writeStringAttribute(file, "format", format); }
+
+/// A root string attribute ("" when absent).
+std::string rootString(hid_t file, const char* name) {
+    if (H5Aexists(file, name) <= 0) return "";
+    const hid_t attribute = H5Aopen(file, name, H5P_DEFAULT);
+    const hid_t type = H5Aget_type(attribute);
+    std::vector<char> text(H5Tget_size(type) + 1, '\0');
+    EXPECT_GE(H5Aread(attribute, type, text.data()), 0);
+    H5Tclose(type);
+    H5Aclose(attribute);
+    return std::string(text.data());
 }
 
 /// Writes `values` as a rows x columns dataset (columns 0: 1-D) of the given file type.
@@ -193,14 +208,9 @@ TEST(MeshFile, RoundTripIsExactWithComponentsAndBeams) {
     expectDataset("/beams", {3, 2}, H5T_STD_U32LE);
     expectDataset("/beam_diameter", {3}, H5T_IEEE_F64LE);
     expectDataset("/beam_component", {3}, H5T_STD_U8LE);
-    const hid_t attribute = H5Aopen(file, "format", H5P_DEFAULT);
-    ASSERT_GE(attribute, 0);
-    const hid_t type = H5Aget_type(attribute);
-    std::vector<char> format(H5Tget_size(type) + 1, '\0');
-    EXPECT_GE(H5Aread(attribute, type, format.data()), 0);
-    EXPECT_EQ(std::string(format.data()), "rubble-mesh-1");
-    H5Tclose(type);
-    H5Aclose(attribute);
+    EXPECT_EQ(rootString(file, "format"), "rubble-mesh-1");
+    EXPECT_EQ(rootString(file, "rubble_version"), rubble::buildInfo().version);
+    EXPECT_EQ(rootString(file, "rubble_commit"), rubble::buildInfo().commit);
     H5Fclose(file);
 }
 
@@ -363,14 +373,29 @@ TEST(MeshFile, ReadingRefusesAFileLackingHexahedraOrTheFormat) {
     }
     message = readError(other);
     EXPECT_NE(message.find(other.string()), std::string::npos) << message;
-    EXPECT_NE(message.find("'format' is \"rubble-mesh-0\", expected \"rubble-mesh-1\""), std::string::npos) << message;
+    EXPECT_NE(message.find("format \"rubble-mesh-0\" is not one this build (rubble " + rubble::buildInfo().version +
+                           ") reads \"rubble-mesh-1\""),
+              std::string::npos)
+        << message;
+    // A newer version of the format, from a newer build: the message names that build.
+    {
+        const hid_t file = H5Fcreate(other.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        ASSERT_GE(file, 0);
+        writeFormatAttribute(file, "rubble-mesh-2");
+        writeStringAttribute(file, "rubble_version", "9.9.9");
+        writeStringAttribute(file, "rubble_commit", "0123456789ab");
+        H5Fclose(file);
+    }
+    message = readError(other);
+    EXPECT_NE(message.find("format \"rubble-mesh-2\" is not one"), std::string::npos) << message;
+    EXPECT_NE(message.find("written by rubble 9.9.9 (commit 0123456789ab)"), std::string::npos) << message;
     {
         const hid_t file = H5Fcreate(other.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
         ASSERT_GE(file, 0);
         H5Fclose(file);
     }
     message = readError(other);
-    EXPECT_NE(message.find("lacks the root attribute 'format'"), std::string::npos) << message;
+    EXPECT_NE(message.find("names no format (expected \"rubble-mesh-1\")"), std::string::npos) << message;
 }
 
 TEST(MeshFile, ReadingRefusesAnOutOfRangeNodeIndex) {

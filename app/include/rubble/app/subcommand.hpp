@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 
 namespace rubble::app {
 
@@ -20,7 +21,10 @@ Subcommand addMaterialTestCommand(CLI::App& app);  ///< rubble material-test --m
 Subcommand addMeshCommand(CLI::App& app);          ///< rubble mesh [--set building.KEY=V]... --out DIR
 Subcommand addCampaignCommand(CLI::App& app);      ///< rubble campaign [--preset P] [--samples N] ... --out DIR
 
-/// Whether progress output goes to stdout: a terminal, and not --quiet.
+/// Whether the progress bar is drawn (on stderr): stderr is a terminal, and not --quiet.
 bool showProgress(bool quiet);
+
+/// `--no-plots`, the one spelling every command uses; the old `--no-plot` is refused naming it.
+void addNoPlotsFlag(CLI::App* command, bool& no_plots, const std::string& help);
 
 }  // namespace rubble::app

@@ -1,6 +1,8 @@
 // mesh.h5 (+ mesh.xdmf): the finite-element mesh that `rubble mesh` writes and FE scenes read.
 #pragma once
 
+#include "rubble/engine/io/file_format.hpp"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -11,9 +13,6 @@
 #include <vector>
 
 namespace rubble::io {
-
-/// The value of the root attribute "format" of a mesh file.
-inline constexpr std::string_view kMeshFormat = "rubble-mesh-1";
 
 /// The largest component code (5 foundation, see MeshData); a larger one is refused.
 inline constexpr std::uint8_t kMaxMeshComponent = 5;
