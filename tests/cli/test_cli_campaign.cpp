@@ -80,7 +80,7 @@ TEST(CliCampaign, TinyCampaignWritesEveryFile) {
     const std::string report = readText(c / "report.md");
     EXPECT_TRUE(contains(report, "runs/0003")) << report;
     EXPECT_TRUE(contains(report, "mesh.element_size=0.5")) << report;
-    EXPECT_TRUE(contains(r.out, "sample 4 (runs/0003)")) << r.out;  // one line per finished sample
+    EXPECT_TRUE(contains(r.err, "sample 4 (runs/0003)")) << r.err;  // one progress line per finished sample, on stderr
     // the analysis when any case is damaged; the report says why when none is
     if (fs::exists(c / "analysis" / "analysis.json"))
         EXPECT_TRUE(contains(report, "## Analysis")) << report;
@@ -115,7 +115,7 @@ TEST(CliCampaign, KilledCampaignResumesToTheUninterruptedResult) {
     const std::string digest_before = nlohmann::json::parse(readText(first))["state_digest"];
     const CliResult resumed = runRubble(dir, "campaign " + kTiny + " --out killed --resume");
     ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-    EXPECT_FALSE(contains(resumed.out, "sample 1 (runs/0000)")) << resumed.out;  // not run again
+    EXPECT_FALSE(contains(resumed.err, "sample 1 (runs/0000)")) << resumed.err;  // not run again
     EXPECT_EQ(nlohmann::json::parse(readText(first))["state_digest"], digest_before);
     expectSameCampaign(dir / "whole", dir / "killed");
 }

@@ -1,0 +1,114 @@
+// Which build wrote what: `rubble --version` names the version and the commit of the source tree,
+// and every file of a run directory carries its format and that build (file_format.hpp); the
+// command-line habits every verb shares (short options, --no-plots).
+#include "cli/cli_support.hpp"
+#include "hdf5_support.hpp"
+#include "rubble/engine/build_info.hpp"
+#include "rubble/engine/io/file_format.hpp"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using rubble::test::contains;
+using rubble::test::freshFolder;
+using rubble::test::quoted;
+using rubble::test::readText;
+using rubble::test::runRubble;
+
+const std::string kPacking = std::string(RUBBLE_SOURCE_DIR) + "/scenes/packing.toml";
+
+/// The first line `command` prints ("" when it fails).
+std::string firstLine(const std::string& command) {
+    std::string line;
+    if (FILE* pipe = popen(command.c_str(), "r")) {
+        char buffer[256];
+        if (std::fgets(buffer, sizeof buffer, pipe)) line = buffer;
+        pclose(pipe);
+    }
+    while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+    return line;
+}
+
+/// A root string attribute of an HDF5 file ("" when absent).
+std::string rootAttribute(const fs::path& file, const char* name) {
+    std::string value;
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return value;
+    if (H5Aexists(f, name) > 0) {
+        const hid_t a = H5Aopen(f, name, H5P_DEFAULT);
+        const hid_t type = H5Aget_type(a);
+        std::vector<char> text(H5Tget_size(type) + 1, '\0');
+        const hid_t memory = H5Tcopy(H5T_C_S1);
+        H5Tset_size(memory, text.size());
+        if (H5Aread(a, memory, text.data()) >= 0) value = text.data();
+        H5Tclose(memory);
+        H5Tclose(type);
+        H5Aclose(a);
+    }
+    H5Fclose(f);
+    return value;
+}
+
+TEST(CliIdentity, VersionNamesTheVersionTheCommitTheBuildAndTheSimdWidth) {
+    const fs::path dir = freshFolder();
+    const auto r = runRubble(dir, "--version");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const rubble::BuildInfo& b = rubble::buildInfo();
+    EXPECT_TRUE(contains(r.out, "rubble " + b.version + " (commit " + b.commit + ")")) << r.out;
+    EXPECT_TRUE(contains(r.out, "build type: " + b.build_type)) << r.out;
+    EXPECT_TRUE(contains(r.out, "compiler: ")) << r.out;
+    EXPECT_TRUE(contains(r.out, "SIMD: " + std::to_string(b.simd_doubles) + " doubles")) << r.out;
+    // The commit is the source tree's (where git can say it).
+    const std::string head = firstLine("git -C " + quoted(RUBBLE_SOURCE_DIR) + " rev-parse --short=12 HEAD 2>/dev/null");
+    if (head.empty()) GTEST_SKIP() << "no git repository at " << RUBBLE_SOURCE_DIR;
+    EXPECT_EQ(b.commit.substr(0, b.commit.find('+')), head) << "rebuild after committing: the build reads the commit";
+}
+
+TEST(CliIdentity, EveryFileOfARunDirectoryNamesItsFormatAndTheBuild) {
+    const fs::path dir = freshFolder();
+    const fs::path run = dir / "run";
+    const auto r = runRubble(dir, "run " + quoted(kPacking) +
+                                      " --set particles.count=100 --set simulation.end_time=0.005 -q -t 1 -o " + quoted(run.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.out.empty()) << "-q is --quiet: " << r.out;
+    const rubble::BuildInfo& b = rubble::buildInfo();
+    const nlohmann::json s = nlohmann::json::parse(readText(run / "summary.json"));
+    EXPECT_EQ(s["format"], std::string(rubble::io::kSummaryFormat));
+    EXPECT_EQ(s["rubble_version"], b.version);
+    EXPECT_EQ(s["rubble_commit"], b.commit);
+    EXPECT_EQ(s["threads"], 1) << "-t is --threads";
+    for (const auto& [file, format] : {std::pair{"timeseries.h5", rubble::io::kTimeseriesFormat},
+                                       std::pair{"fields.h5", rubble::io::kFieldsFormat}}) {
+        EXPECT_EQ(rootAttribute(run / file, "format"), format) << file;
+        EXPECT_EQ(rootAttribute(run / file, "rubble_version"), b.version) << file;
+        EXPECT_EQ(rootAttribute(run / file, "rubble_commit"), b.commit) << file;
+    }
+}
+
+TEST(CliIdentity, EveryVerbSpellsItsCommonOptionsAlike) {
+    const fs::path dir = freshFolder();
+    for (const char* verb : {"run", "sample", "analyze", "mesh", "material-test", "campaign"}) {
+        const auto help = runRubble(dir, std::string(verb) + " --help");
+        ASSERT_EQ(help.exit_code, 0) << verb << ": " << help.err;
+        EXPECT_TRUE(contains(help.out, "-o,--out")) << verb << ":\n" << help.out;
+        EXPECT_TRUE(contains(help.out, "-q,--quiet")) << verb << ":\n" << help.out;
+        EXPECT_FALSE(contains(help.out, "--no-plot ")) << verb << ": the one spelling is --no-plots";
+    }
+    EXPECT_TRUE(contains(runRubble(dir, "campaign --help").out, "-j,--jobs"));
+    // The old spelling is refused and names the new one.
+    const auto old = runRubble(dir, "mesh --no-plot -o " + quoted((dir / "m").string()));
+    EXPECT_EQ(old.exit_code, 2);
+    EXPECT_TRUE(contains(old.err, "--no-plots")) << old.err;
+    EXPECT_FALSE(fs::exists(dir / "m"));
+}
+
+}  // namespace
