@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 namespace rubble::app {
 
@@ -14,11 +16,24 @@ std::string fromEnvironment(const char* name, const char* fallback) {
     const char* value = std::getenv(name);
     return value && *value ? value : fallback;
 }
+
+/// RUBBLE_PLOTS_DIR if set; else <dir of the running executable>/../share/rubble/plots when it
+/// exists (an installed `rubble`, `cmake --install`); else the source tree's scripts/plots (build tree).
+std::string plotsDirectory() {
+    if (const char* value = std::getenv("RUBBLE_PLOTS_DIR"); value && *value) return value;
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "rubble" / "plots";
+        if (std::filesystem::is_directory(installed, ec)) return installed.string();
+    }
+    return RUBBLE_PLOTS_DIR;
+}
 }  // namespace
 
 void runPlotScript(const std::string& script, const std::vector<std::string>& args) {
     const std::string python = fromEnvironment("RUBBLE_PLOT_PYTHON", RUBBLE_DEFAULT_PLOT_PYTHON);
-    const std::string path = fromEnvironment("RUBBLE_PLOTS_DIR", RUBBLE_PLOTS_DIR) + "/" + script;
+    const std::string path = plotsDirectory() + "/" + script;
     std::vector<std::string> words{python, path};
     words.insert(words.end(), args.begin(), args.end());
     std::vector<char*> argv;

@@ -1,5 +1,6 @@
 // Runs one of scripts/plots/*.py (matplotlib) with Debian's python3, for the subcommands that
-// draw figures. RUBBLE_PLOTS_DIR and RUBBLE_PLOT_PYTHON override the built-in locations.
+// draw figures. The scripts: RUBBLE_PLOTS_DIR, else <exe dir>/../share/rubble/plots (installed), else
+// the source tree's; RUBBLE_PLOT_PYTHON overrides the interpreter.
 #pragma once
 
 #include <string>
