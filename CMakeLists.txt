@@ -44,12 +44,45 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # Static libraries: one binary, no interposition cost in hot loops (some find modules set this ON).
 set(BUILD_SHARED_LIBS OFF CACHE BOOL "" FORCE)
 
+# `cmake --install` gives headers, libraries, `rubble`, the plot scripts and a CMake package
+# (find_package(rubble), targets rubble::engine, rubble::app, ...; docs/library.md). Each library
+# folder calls rubble_library(): the rubble::<name> alias in the build tree, the same name exported,
+# C++20 in the interface, its include/ installed. add_compile_options (-march=native, warnings) stay
+# out of the exported interface.
+include(GNUInstallDirs)
+function(rubble_library target name)
+  add_library(rubble::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_features(${target} INTERFACE cxx_std_20)
+  else()
+    target_compile_features(${target} PUBLIC cxx_std_20)
+  endif()
+  install(TARGETS ${target} EXPORT rubbleTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
 add_subdirectory(materials)
 add_subdirectory(engine)
 add_subdirectory(geometry)
 add_subdirectory(sampling)
 add_subdirectory(analysis)
 add_subdirectory(app)
+
+# The plot scripts the subcommands run: <prefix>/share/rubble/plots, which an installed `rubble`
+# finds beside itself (app/src/plot_script.cpp).
+install(DIRECTORY scripts/plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rubble/plots
+  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+include(CMakePackageConfigHelpers)
+set(RUBBLE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/rubble)
+install(EXPORT rubbleTargets NAMESPACE rubble:: DESTINATION ${RUBBLE_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/rubbleConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rubbleConfig.cmake
+  INSTALL_DESTINATION ${RUBBLE_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rubbleConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rubbleConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rubbleConfigVersion.cmake
+  DESTINATION ${RUBBLE_INSTALL_CMAKEDIR})
 
 if(RUBBLE_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -3,14 +3,18 @@
 # src/search/vdb_tree.hpp for why libopenvdb.so is not linked), HDF5 only by src/io/h5_*.cpp.
 file(GLOB_RECURSE RUBBLE_ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(rubble_engine ${RUBBLE_ENGINE_SOURCES})
-target_include_directories(rubble_engine PUBLIC include
-  PRIVATE ${HDF5_INCLUDE_DIRS} $<TARGET_PROPERTY:OpenVDB::openvdb,INTERFACE_INCLUDE_DIRECTORIES>)
+target_include_directories(rubble_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE $<TARGET_PROPERTY:OpenVDB::openvdb,INTERFACE_INCLUDE_DIRECTORIES>)
+# HDF5::HDF5 (FindHDF5's target: libhdf5 and what it needs, its include dir) rather than the
+# variables, so that the installed package names it (rubbleConfig.cmake finds HDF5 again).
 target_link_libraries(rubble_engine
   PUBLIC rubble_materials Eigen3::Eigen TBB::tbb
-  PRIVATE ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)
+  PRIVATE HDF5::HDF5 nlohmann_json::nlohmann_json)
 # GCC 12's AVX-512 intrinsics start from _mm512_undefined_pd(), which -Wuninitialized reports once
 # inlined (a false positive, gone in GCC 13; -Wmaybe-uninitialized is handled at the top level); the
 # SIMD contact kernel and the SIMD hexahedron kernel are the users.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   set_source_files_properties(src/dem/pair_forces.cpp src/fem/hexahedron_forces.cpp PROPERTIES COMPILE_OPTIONS "-Wno-uninitialized")
 endif()
+rubble_library(rubble_engine engine)
