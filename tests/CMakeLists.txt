@@ -19,3 +19,12 @@ endfunction()
 rubble_test_suite(rubble_unit_tests unit "unit")
 rubble_test_suite(rubble_validation_tests validation "validation")
 rubble_test_suite(rubble_cli_tests cli "cli")
+# The installed package (label "package"): cmake --install into build/tests/package/prefix, an
+# out-of-tree program built against it with find_package(rubble), a scene run through the C++ API.
+add_test(NAME Package.InstallBuildAgainstAndRun
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package -DSCENE=${CMAKE_SOURCE_DIR}/scenes/packing.toml
+    -DCXX=${CMAKE_CXX_COMPILER} -DCC=${CMAKE_C_COMPILER} -DGENERATOR=${CMAKE_GENERATOR}
+    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DBINDIR=${CMAKE_INSTALL_BINDIR}
+    -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
+set_tests_properties(Package.InstallBuildAgainstAndRun PROPERTIES LABELS "package" TIMEOUT 600)
