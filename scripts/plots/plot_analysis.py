@@ -7,7 +7,6 @@ Weibull fits, the published curves dashed), fig12_vulnerability_surface.png (LOE
 with the cases) and fig13_exceedance.png (P(DS >= state) per interval and the lognormal fits).
 Each PNG is written to NAME.tmp and renamed; Debian python3-matplotlib, Agg backend.
 """
-import json
 import math
 import os
 import pathlib
@@ -18,6 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import rubble_files  # noqa: E402  (the file formats; beside this script)
 
 CURVE_MEASURES = ["h", "v", "hv", "hv2", "rhov2", "h_h0"]
 EXCEEDANCE_MEASURES = ["hv", "hv2", "fr_h_h0", "fr_hv_h0v0"]
@@ -160,8 +160,7 @@ def main() -> int:
     if not path.exists():
         print(f"plot_analysis: {path}: no such file", file=sys.stderr)
         return 2
-    with open(path, encoding="utf-8") as f:
-        data = json.load(f)
+    data = rubble_files.load_json(path, rubble_files.ANALYSIS)
     figure11(data, out)
     figure12(data, out)
     figure13(data, out)
@@ -169,4 +168,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(rubble_files.run(main))

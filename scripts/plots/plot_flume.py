@@ -7,22 +7,21 @@ usage: plot_flume.py RUN_DIR [--out FILE.png]   (reads RUN_DIR/flume.h5, fields.
 Debian python3-h5py, python3-matplotlib)
 """
 import argparse
-import json
 import math
 import pathlib
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import rubble_files  # noqa: E402  (the file formats; beside this script)
 
 
 def final_particles(fields):
     """Positions and radii of the last particle snapshot in fields.h5."""
-    with h5py.File(fields, "r") as f:
+    with rubble_files.open_h5(fields, rubble_files.FIELDS) as f:
         last = sorted(k for k in f if k.startswith("snapshot_") and "position" in f[k])[-1]
         return f[last]["position"][:], f[last]["radius"][:]
 
@@ -36,9 +35,9 @@ def main() -> int:
     if not path.exists():
         print(f"plot_flume: {path}: no such file (not a flume run, or it did not finish)", file=sys.stderr)
         return 2
-    summary = json.loads((args.run_dir / "summary.json").read_text())
+    summary = rubble_files.load_json(args.run_dir / "summary.json", rubble_files.SUMMARY)
     flume = summary["flume"]
-    with h5py.File(path, "r") as f:
+    with rubble_files.open_h5(path, rubble_files.FLUME) as f:
         t = f["time"][:]
         raw, smooth = f["barrier_force"][:], f["barrier_force_smoothed"][:]
         front, speed = f["front_position"][:], f["front_velocity"][:]
@@ -95,4 +94,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(rubble_files.run(main))

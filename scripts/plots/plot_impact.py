@@ -7,16 +7,15 @@ usage: plot_impact.py RUN_DIR [--out FILE.png]   (reads RUN_DIR/timeseries.h5 an
 Debian python3-h5py, python3-matplotlib)
 """
 import argparse
-import json
 import pathlib
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import rubble_files  # noqa: E402  (the file formats; beside this script)
 
 # PAPER Table 7: drift ratio bounds of the damage states, D_wall and D_column limits (m).
 DRIFTS = [(1 / 550, "1/550"), (1 / 100, "1/100"), (1 / 50, "1/50"), (1 / 30, "1/30")]
@@ -41,8 +40,8 @@ def main() -> int:
     if not path.exists():
         print(f"plot_impact: {path}: no such file", file=sys.stderr)
         return 2
-    summary = json.loads((args.run_dir / "summary.json").read_text())
-    with h5py.File(path, "r") as ts:
+    summary = rubble_files.load_json(args.run_dir / "summary.json", rubble_files.SUMMARY)
+    with rubble_files.open_h5(path, rubble_files.TIMESERIES) as ts:
         if "response" not in ts:
             print(f"plot_impact: {path}: not a building run (no response/ series)", file=sys.stderr)
             return 2
@@ -96,4 +95,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(rubble_files.run(main))

@@ -7,8 +7,8 @@ and the rebar within 0.3 m of the side seen through the concrete.
 usage: plot_mesh.py MESH.h5 OUT.png   (Debian python3-h5py, python3-matplotlib, python3-numpy)
 """
 import argparse
+import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 import numpy as np  # noqa: E402
+import rubble_files  # noqa: E402  (the file formats; beside this script)
 
 COMPONENTS = {1: ("wall", "#c9b79c"), 2: ("column", "#7f8c8d"), 3: ("beam", "#5d6d7e"), 4: ("slab", "#aab7b8"),
               5: ("foundation", "#6e5a4e")}
@@ -74,7 +75,7 @@ def main():
     parser.add_argument("mesh")
     parser.add_argument("png")
     a = parser.parse_args()
-    with h5py.File(a.mesh, "r") as f:
+    with rubble_files.open_h5(a.mesh, rubble_files.MESH) as f:
         # the legend gathers the marks of both views
 
         fig, (front, side) = plt.subplots(1, 2, figsize=(13, 5.2), gridspec_kw={"width_ratios": [3.15, 6.4]})
@@ -94,4 +95,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(rubble_files.run(main))

@@ -9,11 +9,11 @@ import argparse
 import pathlib
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import rubble_files  # noqa: E402  (the file formats; beside this script)
 
 
 
@@ -32,7 +32,7 @@ def main() -> int:
     if not path.exists():
         print(f"plot_run: {path}: no such file", file=sys.stderr)
         return 2
-    with h5py.File(path, "r") as ts:
+    with rubble_files.open_h5(path, rubble_files.TIMESERIES) as ts:
         t = ts["time"][:]
         energy = {k: ts["energy"][k][:] for k in ts["energy"]}
         # The ledger as the engine declares it (kEnergyTerms): label and role of every term.
@@ -87,4 +87,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(rubble_files.run(main))

@@ -10,7 +10,10 @@
 #include <hdf5.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -109,6 +112,37 @@ TEST(CliIdentity, EveryVerbSpellsItsCommonOptionsAlike) {
     EXPECT_EQ(old.exit_code, 2);
     EXPECT_TRUE(contains(old.err, "--no-plots")) << old.err;
     EXPECT_FALSE(fs::exists(dir / "m"));
+}
+
+TEST(CliIdentity, PlotScriptsRefuseAFileOfAnotherFormatNamingTheBuildThatWroteIt) {
+    const fs::path dir = freshFolder();
+    const fs::path run = dir / "run";
+    fs::create_directories(run);
+    {
+        const hid_t f = H5Fcreate((run / "timeseries.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        ASSERT_GE(f, 0);
+        for (const auto& [name, value] : {std::pair{"format", "rubble-timeseries-9"}, std::pair{"rubble_version", "9.1.0"},
+                                          std::pair{"rubble_commit", "abcdefabcdef"}}) {
+            const hid_t type = H5Tcopy(H5T_C_S1);
+            H5Tset_size(type, std::string(value).size());
+            const hid_t space = H5Screate(H5S_SCALAR);
+            const hid_t a = H5Acreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+            H5Awrite(a, type, value);
+            H5Aclose(a);
+            H5Sclose(space);
+            H5Tclose(type);
+        }
+        H5Fclose(f);
+    }
+    const std::string cmd = quoted(RUBBLE_PLOT_PYTHON) + " " + quoted(std::string(RUBBLE_SOURCE_DIR) + "/scripts/plots/plot_run.py") +
+                            " " + quoted(run.string()) + " > " + quoted((dir / "plot.txt").string()) + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    const std::string said = readText(dir / "plot.txt");
+    EXPECT_TRUE(contains(said, "format \"rubble-timeseries-9\" is not one this script reads (\"rubble-timeseries-1\")")) << said;
+    EXPECT_TRUE(contains(said, "written by rubble 9.1.0 (commit abcdefabcdef)")) << said;
+    EXPECT_FALSE(fs::exists(run / "run.png"));
 }
 
 }  // namespace
