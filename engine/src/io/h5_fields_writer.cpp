@@ -1,5 +1,6 @@
-// FieldsWriter on the HDF5 C API: one group per snapshot (particles, mesh/), indexed by an XDMF 3 file;
-// von Mises stress sqrt(3 J2), pressure -tr(sigma)/3 of the alive elements for display.
+// FieldsWriter on the HDF5 C API: one group per snapshot (particles, their forces and contacts,
+// walls/, mesh/), indexed by an XDMF 3 file; von Mises stress sqrt(3 J2), pressure -tr(sigma)/3 and
+// the full stress tensor of the alive elements for display.
 #include "rubble/engine/io/fields_writer.hpp"
 
 #include "rubble/engine/io/atomic_file.hpp"
@@ -23,6 +24,8 @@ namespace {
 using Hex = std::array<std::uint32_t, 8>;
 using Beam = std::array<std::uint32_t, 2>;
 using Stress = std::array<double, 6>;
+using Tensor = std::array<double, 9>;
+using Triangle = std::array<std::uint32_t, 3>;
 
 /// Rows of a dataset: a scalar type gives n values, a fixed-size row of N scalars gives n x N.
 template <class V>
@@ -42,7 +45,8 @@ struct Row<Eigen::Vector3d> {
 };
 
 static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double) && sizeof(Hex) == 8 * sizeof(std::uint32_t) &&
-                      sizeof(Beam) == 2 * sizeof(std::uint32_t) && sizeof(Stress) == 6 * sizeof(double),
+                      sizeof(Beam) == 2 * sizeof(std::uint32_t) && sizeof(Stress) == 6 * sizeof(double) &&
+                      sizeof(Tensor) == 9 * sizeof(double) && sizeof(Triangle) == 3 * sizeof(std::uint32_t),
               "rows are written as contiguous n x N arrays");
 
 /// File and memory HDF5 types of a scalar type.
@@ -70,14 +74,47 @@ double vonMises(const Stress& s) {
     return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
 }
 
+/// The full symmetric tensor, row by row (xx xy xz yx yy yz zx zy zz), of a stress xx yy zz xy yz zx.
+Tensor fullTensor(const Stress& s) { return {s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2]}; }
+
+/// `text` with the five XML special characters escaped, for attribute values.
+std::string xmlEscaped(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        case '\'': out += "&apos;"; break;
+        default: out += c;
+        }
+    }
+    return out;
+}
+
+/// One wall of a snapshot, for the .xdmf.
+struct WallInfo {
+    std::string name;
+    std::size_t vertices = 0, triangles = 0;
+};
+
 /// What the .xdmf needs to know about one snapshot.
 struct SnapshotInfo {
     double time;
     bool has_particles = false;
     std::size_t particles = 0;
     bool has_angular_velocity = false;
+    bool has_forces = false;
+    bool has_contacts = false;
+    std::size_t contacts = 0;
+    bool has_walls = false;
+    std::vector<WallInfo> walls{};
     bool has_mesh = false;
-    std::size_t nodes = 0, hexahedra_alive = 0, beams_alive = 0;
+    std::size_t nodes = 0, hexahedra_alive = 0, hexahedra_eroded = 0, beams_alive = 0;
+
+    /// Whether the step needs a spatial collection (more than the particles' grid).
+    bool collection() const { return has_mesh || has_contacts || has_walls; }
 };
 
 /// The .xdmf text: DataItems point at "<h5>:<dataset>".
@@ -111,7 +148,7 @@ public:
     void topology(const std::string& indent, const char* type, std::size_t cells, std::size_t nodes_per_cell,
                   const std::string& dataset) {
         out_ << indent << "<Topology TopologyType=\"" << type << "\" NumberOfElements=\"" << cells << "\"";
-        if (nodes_per_cell == 2) out_ << " NodesPerElement=\"2\"";
+        if (nodes_per_cell <= 2) out_ << " NodesPerElement=\"" << nodes_per_cell << "\"";
         out_ << ">\n";
         item(indent + "  ", std::to_string(cells) + " " + std::to_string(nodes_per_cell), "UInt", 4, dataset);
         out_ << indent << "</Topology>\n";
@@ -130,15 +167,41 @@ void particleGrid(XdmfText& x, const std::string& indent, const std::string& nam
     const std::string in = indent + "  ", n = std::to_string(snapshot.particles);
     x.out() << indent << "<Grid Name=\"" << name << "\" GridType=\"Uniform\">\n";
     if (with_time) x.out() << in << "<Time Value=\"" << snapshot.time << "\"/>\n";
-    x.out() << in << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
-            << "\" NodesPerElement=\"1\"/>\n";
+    x.topology(in, "Polyvertex", snapshot.particles, 1, group + "polyvertex");
     x.geometry(in, snapshot.particles, group + "position");
     x.attribute(in, "velocity", "Vector", "Node", n + " 3", "Float", 8, group + "velocity");
     if (snapshot.has_angular_velocity)
         x.attribute(in, "angular_velocity", "Vector", "Node", n + " 3", "Float", 8, group + "angular_velocity");
     x.attribute(in, "radius", "Scalar", "Node", n, "Float", 8, group + "radius");
     x.attribute(in, "id", "Scalar", "Node", n, "UInt", 4, group + "id");
+    if (snapshot.has_forces) {
+        x.attribute(in, "force", "Vector", "Node", n + " 3", "Float", 8, group + "force");
+        x.attribute(in, "torque", "Vector", "Node", n + " 3", "Float", 8, group + "torque");
+    }
     x.out() << indent << "</Grid>\n";
+}
+
+/// Polyline grid of the contact pairs on the particle positions, and a Triangle grid per wall.
+void contactAndWallGrids(XdmfText& x, const std::string& indent, const std::string& group,
+                         const SnapshotInfo& snapshot) {
+    const std::string in = indent + "  ";
+    if (snapshot.has_contacts && snapshot.has_particles && snapshot.contacts > 0) {
+        x.out() << indent << "<Grid Name=\"contacts\" GridType=\"Uniform\">\n";
+        x.topology(in, "Polyline", snapshot.contacts, 2, group + "contacts");
+        x.geometry(in, snapshot.particles, group + "position");
+        x.attribute(in, "normal_force", "Scalar", "Cell", std::to_string(snapshot.contacts), "Float", 8,
+                    group + "contact_normal_force");
+        x.out() << indent << "</Grid>\n";
+    }
+    for (std::size_t w = 0; w < snapshot.walls.size(); ++w) {
+        const WallInfo& wall = snapshot.walls[w];
+        if (wall.triangles == 0) continue;
+        const std::string at = group + "walls/wall_" + std::to_string(w) + "/";
+        x.out() << indent << "<Grid Name=\"" << xmlEscaped(wall.name) << "\" GridType=\"Uniform\">\n";
+        x.topology(in, "Triangle", wall.triangles, 3, at + "triangles");
+        x.geometry(in, wall.vertices, at + "vertices");
+        x.out() << indent << "</Grid>\n";
+    }
 }
 
 /// Hexahedron grid of the alive elements and Polyline grid of the alive beams, both on the mesh's
@@ -155,12 +218,22 @@ void meshGrids(XdmfText& x, const std::string& indent, const std::string& mesh, 
         x.out() << indent << "<Grid Name=\"hexahedra\" GridType=\"Uniform\">\n";
         x.topology(in, "Hexahedron", snapshot.hexahedra_alive, 8, mesh + "hexahedra_alive");
         nodeAttributes();
-        x.attribute(in, "stress", "Tensor6", "Cell", e + " 6", "Float", 8, mesh + "stress_alive");
+        x.attribute(in, "stress", "Tensor", "Cell", e + " 9", "Float", 8, mesh + "stress_tensor_alive");
         x.attribute(in, "von_mises", "Scalar", "Cell", e, "Float", 8, mesh + "von_mises_alive");
         x.attribute(in, "pressure", "Scalar", "Cell", e, "Float", 8, mesh + "pressure_alive");
         x.attribute(in, "plastic_strain", "Scalar", "Cell", e, "Float", 8, mesh + "plastic_strain_alive");
         x.attribute(in, "damage", "Scalar", "Cell", e, "Float", 8, mesh + "damage_alive");
         x.attribute(in, "element_id", "Scalar", "Cell", e, "UInt", 4, mesh + "element_id_alive");
+        x.out() << indent << "</Grid>\n";
+    }
+    if (snapshot.hexahedra_eroded > 0) {
+        const std::string e = std::to_string(snapshot.hexahedra_eroded);
+        x.out() << indent << "<Grid Name=\"eroded\" GridType=\"Uniform\">\n";
+        x.topology(in, "Hexahedron", snapshot.hexahedra_eroded, 8, mesh + "hexahedra_eroded");
+        nodeAttributes();
+        x.attribute(in, "element_id", "Scalar", "Cell", e, "UInt", 4, mesh + "element_id_eroded");
+        x.attribute(in, "damage", "Scalar", "Cell", e, "Float", 8, mesh + "damage_eroded");
+        x.attribute(in, "plastic_strain", "Scalar", "Cell", e, "Float", 8, mesh + "plastic_strain_eroded");
         x.out() << indent << "</Grid>\n";
     }
     if (snapshot.beams_alive > 0) {
@@ -247,22 +320,55 @@ struct FieldsWriter::Impl {
         return {index, std::move(group)};
     }
 
+    /// The latest snapshot at `time` with particles (opened), for the parts that go with them; the
+    /// part `has` must not be there yet. std::logic_error otherwise, naming `what`.
+    std::pair<std::size_t, H5Id> particlesAt(double time, bool SnapshotInfo::*has, const char* what) {
+        for (std::size_t i = snapshots.size(); i-- > 0;) {
+            if (snapshots[i].time != time || !snapshots[i].has_particles) continue;
+            if (snapshots[i].*has)
+                throw std::logic_error("fields '" + h5_path.string() + "': " + what + " written twice at t = " +
+                                       std::to_string(time));
+            const std::string name = snapshotName(i);
+            return {i, H5Id(require(H5Gopen2(file.get(), name.c_str(), H5P_DEFAULT), tmp_path,
+                                    "cannot open group '" + name + "'"),
+                            H5Gclose)};
+        }
+        throw std::logic_error("fields '" + h5_path.string() + "': " + what + " at t = " + std::to_string(time) +
+                               " before the particles they belong to");
+    }
+
+    H5Id createGroup(hid_t parent, const std::string& name) const {
+        return H5Id(require(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), tmp_path,
+                            "cannot create group '" + name + "'"),
+                    H5Gclose);
+    }
+
+    void writeName(hid_t group, const std::string& name) const {
+        H5Id type(require(H5Tcopy(H5T_C_S1), tmp_path, "string type"), H5Tclose);
+        require(H5Tset_size(type.get(), name.size() + 1), tmp_path, "string type");
+        H5Id space(require(H5Screate(H5S_SCALAR), tmp_path, "dataspace"), H5Sclose);
+        H5Id attribute(require(H5Acreate2(group, "name", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), tmp_path,
+                               "cannot create attribute 'name'"),
+                       H5Aclose);
+        require(H5Awrite(attribute.get(), type.get(), name.c_str()), tmp_path, "cannot write attribute 'name'");
+    }
+
     /// std::invalid_argument unless `field` holds `expected` entries (one per `per`).
-    void requireSize(const char* field, std::size_t size, std::size_t expected, const char* per) const {
+    void requireSize(const std::string& field, std::size_t size, std::size_t expected, const char* per) const {
         if (size == expected) return;
-        throw std::invalid_argument("fields '" + h5_path.string() + "': mesh." + field + " holds " +
+        throw std::invalid_argument("fields '" + h5_path.string() + "': " + field + " holds " +
                                     std::to_string(size) + " entries, expected " + std::to_string(expected) +
                                     " (one per " + per + ")");
     }
 
     /// std::invalid_argument when some cell of `field` names a node beyond the `nodes` given.
     template <std::size_t N>
-    void requireNodes(const char* field, std::span<const std::array<std::uint32_t, N>> cells,
+    void requireNodes(const std::string& field, std::span<const std::array<std::uint32_t, N>> cells,
                       std::size_t nodes) const {
         for (std::size_t c = 0; c < cells.size(); ++c) {
             for (const std::uint32_t node : cells[c]) {
                 if (node >= nodes) {
-                    throw std::invalid_argument("fields '" + h5_path.string() + "': mesh." + field + "[" +
+                    throw std::invalid_argument("fields '" + h5_path.string() + "': " + field + "[" +
                                                 std::to_string(c) + "] names node " + std::to_string(node) +
                                                 " of " + std::to_string(nodes));
                 }
@@ -270,24 +376,25 @@ struct FieldsWriter::Impl {
         }
     }
 
-    /// XDMF 3 temporal collection; HDF5 paths relative to the .xdmf's folder. Without mesh data each
-    /// step is a Polyvertex grid, with it each step is a spatial collection of particles and mesh.
+    /// XDMF 3 temporal collection; HDF5 paths relative to the .xdmf's folder. With particles alone each
+    /// step is a Polyvertex grid, else each step is a spatial collection of particles, contacts,
+    /// walls and mesh.
     std::string xdmf() const {
         const std::string h5_name =
                 std::filesystem::absolute(h5_path)
                         .lexically_relative(std::filesystem::absolute(xdmf_path).parent_path())
                         .generic_string();
-        bool any_mesh = false;
-        for (const SnapshotInfo& snapshot : snapshots) any_mesh = any_mesh || snapshot.has_mesh;
+        bool any_collection = false;
+        for (const SnapshotInfo& snapshot : snapshots) any_collection = any_collection || snapshot.collection();
         XdmfText x(h5_name);
         x.out() << "<?xml version=\"1.0\" ?>\n"
                 << "<Xdmf Version=\"3.0\">\n  <Domain>\n"
-                << "    <Grid Name=\"" << (any_mesh ? "fields" : "particles")
+                << "    <Grid Name=\"" << (any_collection ? "fields" : "particles")
                 << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
         for (std::size_t i = 0; i < snapshots.size(); ++i) {
             const SnapshotInfo& snapshot = snapshots[i];
             const std::string name = snapshotName(i), group = "/" + name + "/";
-            if (!any_mesh) {
+            if (!any_collection) {
                 particleGrid(x, "      ", name, group, snapshot, true);
                 continue;
             }
@@ -295,6 +402,7 @@ struct FieldsWriter::Impl {
                     << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
                     << "        <Time Value=\"" << snapshot.time << "\"/>\n";
             if (snapshot.has_particles) particleGrid(x, "        ", "particles", group, snapshot, false);
+            contactAndWallGrids(x, "        ", group, snapshot);
             if (snapshot.has_mesh) meshGrids(x, "        ", group + "mesh/", snapshot);
             x.out() << "      </Grid>\n";
         }
@@ -341,6 +449,9 @@ void FieldsWriter::writeParticles(double time, std::span<const Eigen::Vector3d> 
     if (!angular_velocity.empty()) impl.write(group.get(), "angular_velocity", angular_velocity);
     impl.write(group.get(), "radius", radius);
     impl.write(group.get(), "id", id);
+    std::vector<std::array<std::uint32_t, 1>> polyvertex(n);
+    for (std::size_t i = 0; i < n; ++i) polyvertex[i] = {static_cast<std::uint32_t>(i)};
+    impl.write(group.get(), "polyvertex", polyvertex);
     SnapshotInfo& snapshot = impl.snapshots[index];
     snapshot.has_particles = true;
     snapshot.particles = n;
@@ -351,16 +462,16 @@ void FieldsWriter::writeMesh(double time, const MeshFields& mesh) {
     Impl& impl = *impl_;
     impl.requireOpen();
     const std::size_t nodes = mesh.position.size(), elements = mesh.hexahedra.size(), beams = mesh.beams.size();
-    impl.requireSize("displacement", mesh.displacement.size(), nodes, "node");
-    impl.requireSize("velocity", mesh.velocity.size(), nodes, "node");
-    impl.requireSize("alive", mesh.alive.size(), elements, "hexahedron");
-    impl.requireSize("stress", mesh.stress.size(), elements, "hexahedron");
-    impl.requireSize("plastic_strain", mesh.plastic_strain.size(), elements, "hexahedron");
-    impl.requireSize("damage", mesh.damage.size(), elements, "hexahedron");
-    impl.requireSize("beam_alive", mesh.beam_alive.size(), beams, "beam");
-    impl.requireSize("beam_axial_force", mesh.beam_axial_force.size(), beams, "beam");
-    impl.requireNodes("hexahedra", mesh.hexahedra, nodes);
-    impl.requireNodes("beams", mesh.beams, nodes);
+    impl.requireSize("mesh.displacement", mesh.displacement.size(), nodes, "node");
+    impl.requireSize("mesh.velocity", mesh.velocity.size(), nodes, "node");
+    impl.requireSize("mesh.alive", mesh.alive.size(), elements, "hexahedron");
+    impl.requireSize("mesh.stress", mesh.stress.size(), elements, "hexahedron");
+    impl.requireSize("mesh.plastic_strain", mesh.plastic_strain.size(), elements, "hexahedron");
+    impl.requireSize("mesh.damage", mesh.damage.size(), elements, "hexahedron");
+    impl.requireSize("mesh.beam_alive", mesh.beam_alive.size(), beams, "beam");
+    impl.requireSize("mesh.beam_axial_force", mesh.beam_axial_force.size(), beams, "beam");
+    impl.requireNodes("mesh.hexahedra", mesh.hexahedra, nodes);
+    impl.requireNodes("mesh.beams", mesh.beams, nodes);
 
     const auto [index, snapshot_group] = impl.snapshotFor(time, &SnapshotInfo::has_mesh);
     const H5Id group(require(H5Gcreate2(snapshot_group.get(), "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -377,14 +488,14 @@ void FieldsWriter::writeMesh(double time, const MeshFields& mesh) {
     impl.write(g, "damage", mesh.damage);
 
     std::vector<Hex> hexahedra;
-    std::vector<Stress> stress;
+    std::vector<Tensor> stress;
     std::vector<double> von_mises, pressure, plastic_strain, damage;
     std::vector<std::uint32_t> element_id;
     for (std::size_t e = 0; e < elements; ++e) {
         if (mesh.alive[e] == 0) continue;
         const Stress& s = mesh.stress[e];
         hexahedra.push_back(mesh.hexahedra[e]);
-        stress.push_back(s);
+        stress.push_back(fullTensor(s));
         von_mises.push_back(vonMises(s));
         pressure.push_back(-(s[0] + s[1] + s[2]) / 3.0);
         plastic_strain.push_back(mesh.plastic_strain[e]);
@@ -392,12 +503,34 @@ void FieldsWriter::writeMesh(double time, const MeshFields& mesh) {
         element_id.push_back(static_cast<std::uint32_t>(e));
     }
     impl.write(g, "hexahedra_alive", hexahedra);
-    impl.write(g, "stress_alive", stress);
+    impl.write(g, "stress_tensor_alive", stress);
     impl.write(g, "von_mises_alive", von_mises);
     impl.write(g, "pressure_alive", pressure);
     impl.write(g, "plastic_strain_alive", plastic_strain);
     impl.write(g, "damage_alive", damage);
     impl.write(g, "element_id_alive", element_id);
+
+    std::size_t eroded_count = 0;
+    if (mesh.eroded) {
+        std::vector<std::uint8_t> eroded(elements);
+        std::vector<Hex> eroded_hexahedra;
+        std::vector<double> eroded_damage, eroded_plastic_strain;
+        std::vector<std::uint32_t> eroded_id;
+        for (std::size_t e = 0; e < elements; ++e) {
+            eroded[e] = mesh.alive[e] == 0;
+            if (!eroded[e]) continue;
+            eroded_hexahedra.push_back(mesh.hexahedra[e]);
+            eroded_damage.push_back(mesh.damage[e]);
+            eroded_plastic_strain.push_back(mesh.plastic_strain[e]);
+            eroded_id.push_back(static_cast<std::uint32_t>(e));
+        }
+        impl.write(g, "eroded", eroded);
+        impl.write(g, "hexahedra_eroded", eroded_hexahedra);
+        impl.write(g, "element_id_eroded", eroded_id);
+        impl.write(g, "damage_eroded", eroded_damage);
+        impl.write(g, "plastic_strain_eroded", eroded_plastic_strain);
+        eroded_count = eroded_hexahedra.size();
+    }
 
     std::vector<Beam> beams_alive;
     std::vector<double> axial_force;
@@ -421,7 +554,56 @@ void FieldsWriter::writeMesh(double time, const MeshFields& mesh) {
     snapshot.has_mesh = true;
     snapshot.nodes = nodes;
     snapshot.hexahedra_alive = hexahedra.size();
+    snapshot.hexahedra_eroded = eroded_count;
     snapshot.beams_alive = beams_alive.size();
+}
+
+void FieldsWriter::writeParticleForces(double time, std::span<const Eigen::Vector3d> force,
+                                       std::span<const Eigen::Vector3d> torque) {
+    Impl& impl = *impl_;
+    impl.requireOpen();
+    const auto [index, group] = impl.particlesAt(time, &SnapshotInfo::has_forces, "particle forces");
+    const std::size_t n = impl.snapshots[index].particles;
+    impl.requireSize("force", force.size(), n, "particle");
+    impl.requireSize("torque", torque.size(), n, "particle");
+    impl.write(group.get(), "force", force);
+    impl.write(group.get(), "torque", torque);
+    impl.snapshots[index].has_forces = true;
+}
+
+void FieldsWriter::writeContacts(double time, std::span<const std::array<std::uint32_t, 2>> pairs,
+                                 std::span<const double> normal_force) {
+    Impl& impl = *impl_;
+    impl.requireOpen();
+    const auto [index, group] = impl.particlesAt(time, &SnapshotInfo::has_contacts, "contacts");
+    impl.requireSize("contact_normal_force", normal_force.size(), pairs.size(), "contact");
+    impl.requireNodes("contacts", pairs, impl.snapshots[index].particles);
+    impl.write(group.get(), "contacts", pairs);
+    impl.write(group.get(), "contact_normal_force", normal_force);
+    SnapshotInfo& snapshot = impl.snapshots[index];
+    snapshot.has_contacts = true;
+    snapshot.contacts = pairs.size();
+}
+
+void FieldsWriter::writeWalls(double time, std::span<const WallSurface> walls) {
+    Impl& impl = *impl_;
+    impl.requireOpen();
+    for (std::size_t w = 0; w < walls.size(); ++w)
+        impl.requireNodes("walls[" + std::to_string(w) + "].triangles", walls[w].triangles,
+                          walls[w].vertices.size());
+    const auto [index, snapshot_group] = impl.snapshotFor(time, &SnapshotInfo::has_walls);
+    const H5Id group = impl.createGroup(snapshot_group.get(), "walls");
+    std::vector<WallInfo> info;
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+        const H5Id wall = impl.createGroup(group.get(), "wall_" + std::to_string(w));
+        impl.writeName(wall.get(), walls[w].name);
+        impl.write(wall.get(), "vertices", walls[w].vertices);
+        impl.write(wall.get(), "triangles", walls[w].triangles);
+        info.push_back({walls[w].name, walls[w].vertices.size(), walls[w].triangles.size()});
+    }
+    SnapshotInfo& snapshot = impl.snapshots[index];
+    snapshot.has_walls = true;
+    snapshot.walls = std::move(info);
 }
 
 void FieldsWriter::close() {

@@ -1,4 +1,5 @@
-// Output writers: timeseries.h5 and fields.h5/.xdmf (particles, hexahedral mesh) read back with the HDF5 C API; atomic replacement.
+// Output writers: timeseries.h5 and fields.h5/.xdmf (particles with their forces and contacts, walls,
+// hexahedral mesh, eroded elements) read back with the HDF5 C API; atomic replacement.
 #include "rubble/engine/io/atomic_file.hpp"
 #include "rubble/engine/io/fields_writer.hpp"
 #include "rubble/engine/io/timeseries_writer.hpp"
@@ -160,6 +161,8 @@ TEST(FieldsWriter, SnapshotsReadBackAndXdmfIndexesThem) {
                   std::vector<hsize_t>{kParticles});
         ASSERT_EQ(readDataset(file, group + "/id", H5T_NATIVE_UINT32, id), std::vector<hsize_t>{kParticles});
         EXPECT_EQ(H5Lexists(file, (group + "/angular_velocity").c_str(), H5P_DEFAULT) > 0, s != 1);
+        for (const char* extra : {"/force", "/torque", "/contacts", "/contact_normal_force", "/walls"})
+            EXPECT_LE(H5Lexists(file, (group + extra).c_str(), H5P_DEFAULT), 0) << extra << " only when asked";
         for (int p = 0; p < kParticles; ++p) {
             for (int c = 0; c < 3; ++c) {
                 EXPECT_EQ(x[3 * p + c], position(s, p)[c]);
@@ -353,6 +356,8 @@ TEST(FieldsWriter, MeshSnapshotsReadBackAndErodedElementsLeaveTheAliveArrays) {
             EXPECT_EQ(plastic_strain[e], expected.plastic_strain[e]);
             EXPECT_EQ(damage[e], expected.damage[e]);
         }
+        for (const char* extra : {"eroded", "hexahedra_eroded", "element_id_eroded", "damage_eroded"})
+            EXPECT_FALSE(exists(file, mesh + extra)) << extra << " only when asked";
         EXPECT_EQ(hexahedra[1], 1u);  // VTK order: 0-1-4-3 at the bottom of element 0
         EXPECT_EQ(hexahedra[3], 3u);
         EXPECT_EQ(hexahedra[4], 6u);
@@ -364,8 +369,8 @@ TEST(FieldsWriter, MeshSnapshotsReadBackAndErodedElementsLeaveTheAliveArrays) {
         ASSERT_EQ(readDataset(file, mesh + "element_id_alive", H5T_NATIVE_UINT32, element_id),
                   std::vector<hsize_t>{n_alive});
         std::vector<double> stress_alive, von_mises, pressure, plastic_alive, damage_alive;
-        ASSERT_EQ(readDataset(file, mesh + "stress_alive", H5T_NATIVE_DOUBLE, stress_alive),
-                  (std::vector<hsize_t>{n_alive, 6}));
+        ASSERT_EQ(readDataset(file, mesh + "stress_tensor_alive", H5T_NATIVE_DOUBLE, stress_alive),
+                  (std::vector<hsize_t>{n_alive, 9}));
         ASSERT_EQ(readDataset(file, mesh + "von_mises_alive", H5T_NATIVE_DOUBLE, von_mises),
                   std::vector<hsize_t>{n_alive});
         ASSERT_EQ(readDataset(file, mesh + "pressure_alive", H5T_NATIVE_DOUBLE, pressure),
@@ -379,7 +384,10 @@ TEST(FieldsWriter, MeshSnapshotsReadBackAndErodedElementsLeaveTheAliveArrays) {
         for (hsize_t a = 0; a < n_alive; ++a) {
             EXPECT_EQ(element_id[a], a);
             for (int k = 0; k < 8; ++k) EXPECT_EQ(hexahedra_alive[8 * a + k], expected.hexahedra[a][k]);
-            for (int k = 0; k < 6; ++k) EXPECT_EQ(stress_alive[6 * a + k], expected.stress[a][k]);
+            // The full tensor row by row from xx yy zz xy yz zx: xx xy xz / yx yy yz / zx zy zz.
+            const auto& t = expected.stress[a];
+            const std::array<double, 9> full{t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2]};
+            for (int k = 0; k < 9; ++k) EXPECT_EQ(stress_alive[9 * a + k], full[k]) << "component " << k;
             EXPECT_NEAR(von_mises[a], expected_von_mises[a], 1.0e-9 * expected_von_mises[a]);
             EXPECT_NEAR(pressure[a], expected_pressure[a], 1.0e-9 * std::abs(expected_pressure[a]));
             EXPECT_EQ(plastic_alive[a], expected.plastic_strain[a]);
@@ -443,7 +451,9 @@ TEST(FieldsWriter, MeshSnapshotsReadBackAndErodedElementsLeaveTheAliveArrays) {
             EXPECT_EQ(attribute.at("Center"), "Cell") << name;
             EXPECT_TRUE(attribute.one("DataItem").at("Dimensions").starts_with(n_alive)) << name;
         }
-        EXPECT_EQ(solid.one("Attribute", "Name", "stress").at("AttributeType"), "Tensor6");
+        EXPECT_EQ(solid.one("Attribute", "Name", "stress").at("AttributeType"), "Tensor");
+        EXPECT_EQ(solid.one("Attribute", "Name", "stress").one("DataItem").at("Dimensions"), n_alive + " 9");
+        EXPECT_TRUE(step.all("Grid", "Name", "eroded").empty()) << "eroded elements only when asked";
 
         const XmlNode& frame = step.one("Grid", "Name", "beams");
         EXPECT_EQ(frame.one("Topology").at("TopologyType"), "Polyline");
@@ -525,6 +535,185 @@ TEST(FieldsWriter, MismatchedMeshArraysThrowNamingTheField) {
     expectRefused(with([](TwoHexahedra& m) { m.beams[0][1] = 99; }), "beams[0]");
     EXPECT_EQ(writer.snapshots(), 0u);
     EXPECT_NO_THROW(writer.close());
+}
+
+namespace {
+
+/// The string attribute "name" of a group.
+std::string nameOf(hid_t file, const std::string& group) {
+    const hid_t attribute = H5Aopen_by_name(file, group.c_str(), "name", H5P_DEFAULT, H5P_DEFAULT);
+    EXPECT_GE(attribute, 0) << group;
+    const hid_t type = H5Aget_type(attribute);
+    std::string text(H5Tget_size(type), '\0');
+    H5Aread(attribute, type, text.data());
+    H5Tclose(type);
+    H5Aclose(attribute);
+    return text.substr(0, text.find('\0'));
+}
+
+/// Three particles, two contacts among them and two walls (a unit square, one triangle).
+struct ParticleExtras {
+    std::vector<Eigen::Vector3d> x{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, v{3, Eigen::Vector3d::Zero()};
+    std::vector<Eigen::Vector3d> force{{1, 2, 3}, {-4, 5, -6}, {7, -8, 9}}, torque{{0.1, 0, 0}, {0, 0.2, 0}, {0, 0, 0.3}};
+    std::vector<double> radius{0.6, 0.6, 0.6};
+    std::vector<std::uint32_t> id{10, 11, 12};
+    std::vector<std::array<std::uint32_t, 2>> pairs{{0, 1}, {2, 1}};
+    std::vector<double> normal_force{1.5, 2.5};
+    std::vector<Eigen::Vector3d> square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, roof{{0, 0, 2}, {1, 0, 2}, {0, 1, 2}};
+    std::vector<std::array<std::uint32_t, 3>> square_triangles{{0, 1, 2}, {0, 2, 3}}, roof_triangles{{0, 1, 2}};
+    std::vector<rubble::io::WallSurface> walls() const {
+        return {{"floor", square, square_triangles}, {"a<b & \"c\"", roof, roof_triangles}};
+    }
+};
+
+}  // namespace
+
+TEST(FieldsWriter, ParticleForcesContactsAndWallsReadBackAndGetTheirGrids) {
+    const fs::path folder = freshFolder("rubble_test_io");
+    const fs::path h5 = folder / "fields.h5", xdmf = folder / "fields.xdmf";
+    const ParticleExtras e;
+    {
+        rubble::io::FieldsWriter writer(h5, xdmf);
+        writer.writeParticles(0.0, e.x, e.v, {}, e.radius, e.id);
+        writer.writeParticleForces(0.0, e.force, e.torque);
+        writer.writeContacts(0.0, e.pairs, e.normal_force);
+        writer.writeWalls(0.0, e.walls());
+        writer.writeParticles(0.5, e.x, e.v, {}, e.radius, e.id);  // a step with particles only
+        EXPECT_EQ(writer.snapshots(), 2u);
+    }
+    const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    std::vector<double> force, torque, normal_force, square, roof;
+    std::vector<std::uint32_t> pairs, square_triangles, roof_triangles;
+    ASSERT_EQ(readDataset(file, "/snapshot_000000/force", H5T_NATIVE_DOUBLE, force), (std::vector<hsize_t>{3, 3}));
+    ASSERT_EQ(readDataset(file, "/snapshot_000000/torque", H5T_NATIVE_DOUBLE, torque), (std::vector<hsize_t>{3, 3}));
+    ASSERT_EQ(readDataset(file, "/snapshot_000000/contacts", H5T_NATIVE_UINT32, pairs), (std::vector<hsize_t>{2, 2}));
+    ASSERT_EQ(readDataset(file, "/snapshot_000000/contact_normal_force", H5T_NATIVE_DOUBLE, normal_force),
+              std::vector<hsize_t>{2});
+    for (int p = 0; p < 3; ++p)
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(force[3 * p + c], e.force[p][c]);
+            EXPECT_EQ(torque[3 * p + c], e.torque[p][c]);
+        }
+    EXPECT_EQ(pairs, (std::vector<std::uint32_t>{0, 1, 2, 1}));
+    EXPECT_EQ(normal_force, e.normal_force);
+    ASSERT_EQ(readDataset(file, "/snapshot_000000/walls/wall_0/vertices", H5T_NATIVE_DOUBLE, square),
+              (std::vector<hsize_t>{4, 3}));
+    ASSERT_EQ(readDataset(file, "/snapshot_000000/walls/wall_0/triangles", H5T_NATIVE_UINT32, square_triangles),
+              (std::vector<hsize_t>{2, 3}));
+    ASSERT_EQ(readDataset(file, "/snapshot_000000/walls/wall_1/vertices", H5T_NATIVE_DOUBLE, roof),
+              (std::vector<hsize_t>{3, 3}));
+    ASSERT_EQ(readDataset(file, "/snapshot_000000/walls/wall_1/triangles", H5T_NATIVE_UINT32, roof_triangles),
+              (std::vector<hsize_t>{1, 3}));
+    EXPECT_EQ(square_triangles, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+    EXPECT_EQ(square[3 * 2 + 0], 1.0);
+    EXPECT_EQ(roof[3 * 2 + 2], 2.0);
+    EXPECT_EQ(nameOf(file, "/snapshot_000000/walls/wall_0"), "floor");
+    EXPECT_EQ(nameOf(file, "/snapshot_000000/walls/wall_1"), "a<b & \"c\"");
+    for (const char* extra : {"/force", "/contacts", "/walls"})
+        EXPECT_FALSE(exists(file, std::string("/snapshot_000001") + extra)) << extra;
+    H5Fclose(file);
+
+    const XmlNode temporal = parseXml(readText(xdmf)).one("Domain").one("Grid");
+    ASSERT_EQ(temporal.children.size(), 2u);
+    const XmlNode& step = temporal.children[0];
+    EXPECT_EQ(step.at("CollectionType"), "Spatial");
+    EXPECT_EQ(step.all("Grid").size(), 4u) << "particles, contacts, two walls";
+    const XmlNode& particles = step.one("Grid", "Name", "particles");
+    for (const char* name : {"force", "torque"}) {
+        const XmlNode& attribute = particles.one("Attribute", "Name", name);
+        EXPECT_EQ(attribute.at("AttributeType"), "Vector");
+        EXPECT_EQ(attribute.at("Center"), "Node");
+        EXPECT_EQ(attribute.one("DataItem").text, std::string("fields.h5:/snapshot_000000/") + name);
+    }
+    const XmlNode& contacts = step.one("Grid", "Name", "contacts");
+    EXPECT_EQ(contacts.one("Topology").at("TopologyType"), "Polyline");
+    EXPECT_EQ(contacts.one("Topology").at("NodesPerElement"), "2");
+    EXPECT_EQ(contacts.one("Topology").at("NumberOfElements"), "2");
+    EXPECT_EQ(contacts.one("Geometry").one("DataItem").text, "fields.h5:/snapshot_000000/position")
+            << "the pairs join the particle centres";
+    EXPECT_EQ(contacts.one("Attribute", "Name", "normal_force").at("Center"), "Cell");
+    const XmlNode& floor = step.one("Grid", "Name", "floor");
+    EXPECT_EQ(floor.one("Topology").at("TopologyType"), "Triangle");
+    EXPECT_EQ(floor.one("Topology").at("NumberOfElements"), "2");
+    EXPECT_EQ(floor.one("Geometry").one("DataItem").at("Dimensions"), "4 3");
+    EXPECT_EQ(step.one("Grid", "Name", "a&lt;b &amp; &quot;c&quot;").one("Topology").at("NumberOfElements"), "1")
+            << "wall names are escaped";
+    const XmlNode& later = temporal.children[1];
+    EXPECT_EQ(later.all("Grid").size(), 1u) << "a step with particles only has only their grid";
+    EXPECT_TRUE(later.one("Grid", "Name", "particles").all("Attribute", "Name", "force").empty());
+}
+
+TEST(FieldsWriter, ForcesAndContactsGoWithTheParticlesOfTheirTime) {
+    const fs::path folder = freshFolder("rubble_test_io");
+    rubble::io::FieldsWriter writer(folder / "fields.h5", folder / "fields.xdmf");
+    const ParticleExtras e;
+    EXPECT_THROW(writer.writeParticleForces(0.0, e.force, e.torque), std::logic_error) << "no particles yet";
+    EXPECT_THROW(writer.writeContacts(0.0, e.pairs, e.normal_force), std::logic_error);
+    writer.writeParticles(0.0, e.x, e.v, {}, e.radius, e.id);
+    EXPECT_THROW(writer.writeContacts(0.1, e.pairs, e.normal_force), std::logic_error) << "no particles at 0.1";
+    const std::vector<Eigen::Vector3d> two(2, Eigen::Vector3d::Zero());
+    EXPECT_THROW(writer.writeParticleForces(0.0, two, e.torque), std::invalid_argument);
+    EXPECT_THROW(writer.writeContacts(0.0, e.pairs, std::vector<double>{1.0}), std::invalid_argument);
+    const std::vector<std::array<std::uint32_t, 2>> beyond{{0, 3}};
+    EXPECT_THROW(writer.writeContacts(0.0, beyond, std::vector<double>{1.0}), std::invalid_argument);
+    writer.writeParticleForces(0.0, e.force, e.torque);
+    EXPECT_THROW(writer.writeParticleForces(0.0, e.force, e.torque), std::logic_error) << "twice";
+    const std::vector<std::array<std::uint32_t, 3>> bad{{0, 1, 4}};
+    const std::vector<rubble::io::WallSurface> walls{{"w", e.square, bad}};
+    EXPECT_THROW(writer.writeWalls(0.0, walls), std::invalid_argument);
+    EXPECT_EQ(writer.snapshots(), 1u);
+    EXPECT_NO_THROW(writer.close());
+}
+
+TEST(FieldsWriter, ErodedElementsWhenAskedGetTheFlagAndTheirOwnGrid) {
+    const fs::path folder = freshFolder("rubble_test_io");
+    const fs::path h5 = folder / "fields.h5", xdmf = folder / "fields.xdmf";
+    {
+        rubble::io::FieldsWriter writer(h5, xdmf);
+        for (int step = 0; step < 2; ++step) {
+            const TwoHexahedra mesh(step);  // element 1 is eroded at step 1
+            rubble::io::MeshFields fields = mesh.fields();
+            fields.eroded = true;
+            writer.writeMesh(0.5 * step, fields);
+        }
+    }
+    const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    for (int step = 0; step < 2; ++step) {
+        const TwoHexahedra expected(step);
+        const std::string mesh = "/snapshot_00000" + std::to_string(step) + "/mesh/";
+        const hsize_t n_eroded = step;
+        std::vector<std::uint8_t> eroded;
+        std::vector<std::uint32_t> hexahedra, element_id;
+        std::vector<double> damage, plastic_strain;
+        ASSERT_EQ(readDataset(file, mesh + "eroded", H5T_NATIVE_UINT8, eroded), std::vector<hsize_t>{2});
+        EXPECT_EQ(eroded, (std::vector<std::uint8_t>{0, static_cast<std::uint8_t>(step)}));
+        ASSERT_EQ(readDataset(file, mesh + "hexahedra_eroded", H5T_NATIVE_UINT32, hexahedra),
+                  (std::vector<hsize_t>{n_eroded, 8}));
+        ASSERT_EQ(readDataset(file, mesh + "element_id_eroded", H5T_NATIVE_UINT32, element_id),
+                  std::vector<hsize_t>{n_eroded});
+        ASSERT_EQ(readDataset(file, mesh + "damage_eroded", H5T_NATIVE_DOUBLE, damage), std::vector<hsize_t>{n_eroded});
+        ASSERT_EQ(readDataset(file, mesh + "plastic_strain_eroded", H5T_NATIVE_DOUBLE, plastic_strain),
+                  std::vector<hsize_t>{n_eroded});
+        if (step == 1) {
+            EXPECT_EQ(element_id, std::vector<std::uint32_t>{1});
+            EXPECT_EQ(hexahedra, std::vector<std::uint32_t>(expected.hexahedra[1].begin(), expected.hexahedra[1].end()));
+            EXPECT_EQ(damage, std::vector<double>{expected.damage[1]});
+            EXPECT_EQ(plastic_strain, std::vector<double>{expected.plastic_strain[1]});
+        }
+    }
+    H5Fclose(file);
+    const XmlNode temporal = parseXml(readText(xdmf)).one("Domain").one("Grid");
+    ASSERT_EQ(temporal.children.size(), 2u);
+    EXPECT_TRUE(temporal.children[0].all("Grid", "Name", "eroded").empty()) << "nothing eroded yet: no grid";
+    const XmlNode& eroded = temporal.children[1].one("Grid", "Name", "eroded");
+    EXPECT_EQ(eroded.one("Topology").at("TopologyType"), "Hexahedron");
+    EXPECT_EQ(eroded.one("Topology").at("NumberOfElements"), "1");
+    EXPECT_EQ(eroded.one("Geometry").one("DataItem").text, "fields.h5:/snapshot_000001/mesh/position");
+    for (const char* name : {"element_id", "damage", "plastic_strain"})
+        EXPECT_EQ(eroded.one("Attribute", "Name", name).at("Center"), "Cell") << name;
+    EXPECT_EQ(temporal.children[1].one("Grid", "Name", "hexahedra").one("Topology").at("NumberOfElements"), "1");
 }
 
 TEST(AtomicFile, ReplacesExistingFileAndLeavesNoTemporary) {
