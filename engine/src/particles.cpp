@@ -14,6 +14,10 @@ void Particles::add(const Vec3& position, const Vec3& velocity, double radius, d
     x_build.push_back(position);
     if (hasExternalForces()) f_external.push_back(Vec3::Zero());
     if (hasExternalForces() && rotating()) t_external.push_back(Vec3::Zero());
+    if (recordsForces()) {
+        f_record.push_back(Vec3::Zero());
+        t_record.push_back(Vec3::Zero());
+    }
     r.push_back(radius);
     m.push_back(mass);
     inv_inertia.push_back(1.0 / (0.4 * mass * radius * radius));
@@ -33,6 +37,11 @@ void Particles::enableExternalForces() {
     t_external.assign(rotating() ? size() : 0, Vec3::Zero());
 }
 
+void Particles::enableForceRecord() {
+    f_record.assign(size(), Vec3::Zero());
+    t_record.assign(size(), Vec3::Zero());
+}
+
 namespace {
 template <class T>
 void permuteArray(std::vector<T>& a, std::span<const Index> order, std::vector<T>& scratch) {
@@ -50,6 +59,8 @@ void Particles::permute(std::span<const Index> order) {
     permuteArray(v, order, v3);
     permuteArray(w, order, v3);
     permuteArray(x_build, order, v3);
+    permuteArray(f_record, order, v3);
+    permuteArray(t_record, order, v3);
     permuteArray(r, order, d);
     permuteArray(m, order, d);
     permuteArray(inv_inertia, order, d);

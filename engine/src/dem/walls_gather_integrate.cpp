@@ -1,7 +1,8 @@
 // Pass 2, per particle: its wall contacts (same law as Eq. 14-15 with the wall's infinite mass and
 // stiffness limit; one contact per smooth piece of surface, surface_contact_rule.hpp), its pair-force
 // sum and block-crossing pairs (in CSR order), the external-force input (coupling), gravity and the
-// leapfrog update v(n+1/2) = v(n-1/2) + a (dt_prev + dt) / 2, x(n+1) = x(n) + v(n+1/2) dt (Eq. 12).
+// leapfrog update v(n+1/2) = v(n-1/2) + a (dt_prev + dt) / 2, x(n+1) = x(n) + v(n+1/2) dt (Eq. 12);
+// on the steps that measure energy, the contact force and torque into the force record when enabled.
 #include "rubble/engine/contact/surface_contact_rule.hpp"
 #include "rubble/engine/dem/contact_kernels.hpp"
 #include "rubble/engine/dem/dem_passes.hpp"
@@ -106,6 +107,7 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
     // mean of the two steps around t(n); with a fixed step that is dt itself, bit for bit.
     const double dt_mid = midStep(scene.dt_previous, dt);
     const bool external = p.hasExternalForces();
+    const bool record = p.recordsForces();  // on the steps that measure energy only
     return tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, p.size(), kGrain), ParticlePassResult{},
         [&](const tbb::blocked_range<std::size_t>& range, ParticlePassResult acc) {
@@ -199,6 +201,10 @@ ParticlePassResult wallsGatherIntegrate(Scene& scene, bool measure_energy) {
                 if (measure_energy) {
                     acc.kinetic_translation += 0.5 * mi * vi.dot(v_new);
                     acc.potential -= mi * g.dot(xi);
+                    if (record) {
+                        p.f_record[i] = f - mi * g;
+                        p.t_record[i] = t;
+                    }
                 }
                 p.v[i] = v_new;
                 p.x[i] = x_new;

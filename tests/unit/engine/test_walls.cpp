@@ -1,6 +1,6 @@
 // Wall closest-point queries (plane signed distance, triangle Voronoi regions against a dense
-// barycentric brute force, solid box outside/inside) and wall construction (box containers,
-// refusal of degenerate triangles and zero normals).
+// barycentric brute force, solid box outside/inside), wall construction (box containers,
+// refusal of degenerate triangles and zero normals) and the walls' display surfaces.
 #include "rubble/engine/walls.hpp"
 
 #include <gtest/gtest.h>
@@ -268,6 +268,106 @@ TEST(Walls, ZeroPlaneNormalIsRefused) {
     EXPECT_THROW(w.addPlane(0, Vec3(0, 0, 0), Vec3(0, 0, 0)), std::invalid_argument);
     EXPECT_THROW(w.addPlane(0, Vec3(0, 0, 0), Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 1)), std::invalid_argument);
     EXPECT_TRUE(w.primitives.empty());
+}
+
+// ------------------------------------------------------------------------- display surfaces
+
+/// Area and area-weighted unit normal sum of a surface, and its vertices' bounding box.
+struct SurfaceSummary {
+    double area = 0.0;
+    Vec3 normal_sum = Vec3::Zero();
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+};
+
+SurfaceSummary summarise(const rubble::WallSurfaceMesh& m) {
+    SurfaceSummary s;
+    for (const auto& t : m.triangles) {
+        const Vec3 twice = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
+        s.area += 0.5 * twice.norm();
+        s.normal_sum += 0.5 * twice;
+    }
+    for (const Vec3& v : m.vertices) {
+        s.lo = s.lo.cwiseMin(v);
+        s.hi = s.hi.cwiseMax(v);
+    }
+    return s;
+}
+
+TEST(WallSurfaces, BoxContainerIsItsFacesFacingInwardOnSharedCorners) {
+    Walls w = wallsWithOne("container");
+    const Vec3 lo(0, 0, 0), hi(1, 2, 3);
+    w.addBoxContainer(0, lo, hi, /*open_top=*/true);
+    const auto meshes = rubble::wallSurfaceMeshes(w, Vec3::Constant(-10), Vec3::Constant(10));
+    ASSERT_EQ(meshes.size(), 1u);
+    const rubble::WallSurfaceMesh& m = meshes[0];
+    EXPECT_EQ(m.triangles.size(), 10u) << "five faces, two triangles each";
+    EXPECT_EQ(m.vertices.size(), 8u) << "the faces share the box's corners";
+    const SurfaceSummary s = summarise(m);
+    EXPECT_NEAR(s.area, 1 * 2 + 2 * (1 * 3) + 2 * (2 * 3), 1e-12) << "floor and four sides; the box, not the bounds";
+    EXPECT_TRUE(s.lo.isApprox(lo) && s.hi.isApprox(hi)) << s.lo.transpose() << " / " << s.hi.transpose();
+    // Each face's triangles face the particles: their normals are the planes' (inward) normals.
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        const auto& tri = m.triangles[t];
+        const Vec3 n = (m.vertices[tri[1]] - m.vertices[tri[0]]).cross(m.vertices[tri[2]] - m.vertices[tri[0]]).normalized();
+        const Vec3 centre = (m.vertices[tri[0]] + m.vertices[tri[1]] + m.vertices[tri[2]]) / 3.0;
+        EXPECT_GT(n.dot(0.5 * (lo + hi) - centre), 0.0) << "triangle " << t << " faces away from the inside";
+    }
+}
+
+TEST(WallSurfaces, SolidBoxIsSixOutwardFaces) {
+    Walls w = wallsWithOne("block");
+    const Vec3 lo(-1, 0, 0.5), hi(1, 0.5, 1.5);
+    w.addSolidBox(0, lo, hi);
+    const rubble::WallSurfaceMesh m = rubble::wallSurfaceMeshes(w, Vec3::Zero(), Vec3::Ones())[0];
+    EXPECT_EQ(m.triangles.size(), 12u);
+    EXPECT_EQ(m.vertices.size(), 8u);
+    const SurfaceSummary s = summarise(m);
+    EXPECT_NEAR(s.area, 2 * (2 * 0.5 + 2 * 1 + 0.5 * 1), 1e-12);
+    EXPECT_LT(s.normal_sum.norm(), 1e-12) << "a closed surface";
+    for (const auto& tri : m.triangles) {
+        const Vec3 n = (m.vertices[tri[1]] - m.vertices[tri[0]]).cross(m.vertices[tri[2]] - m.vertices[tri[0]]);
+        const Vec3 centre = (m.vertices[tri[0]] + m.vertices[tri[1]] + m.vertices[tri[2]]) / 3.0;
+        EXPECT_GT(n.dot(centre - 0.5 * (lo + hi)), 0.0) << "normals point out, where the particles are";
+    }
+}
+
+TEST(WallSurfaces, PlaneCoversTheBoundsSeenAlongItsNormal) {
+    Walls w = wallsWithOne("ground");
+    w.addPlane(0, Vec3(0.3, 0.4, 0.0), Vec3(0, 0, 2));
+    const Vec3 lo(-1, 0, 5), hi(2, 3, 6);
+    rubble::WallSurfaceMesh m = rubble::wallSurfaceMeshes(w, lo, hi)[0];
+    EXPECT_EQ(m.triangles.size(), 2u);
+    SurfaceSummary s = summarise(m);
+    EXPECT_NEAR(s.area, 3.0 * 3.0, 1e-12);
+    EXPECT_TRUE(s.normal_sum.normalized().isApprox(Vec3::UnitZ())) << "facing the particle side";
+    EXPECT_TRUE(s.lo.isApprox(Vec3(-1, 0, 0)) && s.hi.isApprox(Vec3(2, 3, 0))) << s.lo.transpose() << " / " << s.hi.transpose();
+
+    // A tilted plane: a rectangle in the plane that holds every corner's projection.
+    Walls tilted = wallsWithOne("slope");
+    const Vec3 n = Vec3(1, 0, 1).normalized(), point(0.5, 0.5, 0.5);
+    tilted.addPlane(0, point, n);
+    m = rubble::wallSurfaceMeshes(tilted, Vec3::Zero(), Vec3::Ones())[0];
+    ASSERT_EQ(m.triangles.size(), 2u);
+    s = summarise(m);
+    EXPECT_TRUE(s.normal_sum.normalized().isApprox(n));
+    for (const Vec3& v : m.vertices) EXPECT_NEAR((v - point).dot(n), 0.0, 1e-12) << "vertices lie in the plane";
+    EXPECT_NEAR(s.area, std::sqrt(2.0) * 1.0, 1e-12) << "the unit cube seen along (1, 0, 1) is sqrt(2) x 1";
+}
+
+TEST(WallSurfaces, MeshWallKeepsItsTrianglesAndEachWallItsOwnSurface) {
+    Walls w = wallsWithOne("chute");
+    rubble::Wall second;
+    second.name = "lid";
+    w.addWall(second);
+    w.addTriangle(0, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0));
+    w.addTriangle(0, Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0));
+    w.addSolidBox(1, Vec3(0, 0, 1), Vec3(1, 1, 2));
+    const auto meshes = rubble::wallSurfaceMeshes(w, Vec3::Zero(), Vec3::Ones());
+    ASSERT_EQ(meshes.size(), 2u);
+    EXPECT_EQ(meshes[0].triangles.size(), 2u);
+    EXPECT_EQ(meshes[0].vertices.size(), 4u) << "the shared edge's vertices are one each";
+    EXPECT_EQ(meshes[0].vertices[meshes[0].triangles[1][2]], Vec3(0, 1, 0));
+    EXPECT_EQ(meshes[1].triangles.size(), 12u);
 }
 
 }  // namespace

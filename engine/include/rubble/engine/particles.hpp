@@ -33,6 +33,11 @@ struct Particles {
     /// the contact forces, in that fixed order, and clears them. Empty unless enabled; zero between steps.
     std::vector<Vec3> f_external;
     std::vector<Vec3> t_external;  ///< rotation only
+    /// Force record for the fields (output.particle_forces): on each step that measures energy, the
+    /// integration stores here what the contacts (pairs, walls, the mesh) exerted on each particle,
+    /// gravity left out, and the contact torque (zero without rotation). Empty unless enabled.
+    std::vector<Vec3> f_record;
+    std::vector<Vec3> t_record;
 
     std::size_t size() const { return x.size(); }
     bool rotating() const { return !w.empty(); }
@@ -45,6 +50,9 @@ struct Particles {
     /// Allocates the external-force input (and the external torque when rotating).
     void enableExternalForces();
     bool hasExternalForces() const { return !f_external.empty(); }
+    /// Allocates the force record (f_record, t_record).
+    void enableForceRecord();
+    bool recordsForces() const { return !f_record.empty(); }
     /// Reorders every per-particle array so that new slot s holds old slot order[s].
     void permute(std::span<const Index> order);
 };

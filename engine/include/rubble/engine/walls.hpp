@@ -5,6 +5,7 @@
 
 #include "rubble/engine/types.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -70,5 +71,17 @@ struct Walls {
     void advance(double dt);
     bool anyMoving() const;
 };
+
+/// One wall as a triangle surface, for display: the triangles of a mesh wall, the six faces of a
+/// solid box (normals outward), and for each plane a rectangle whose normal points to the particle
+/// side: the face of its box for a box container, else the plane's cover of the box [lo, hi] (its
+/// projection onto the plane).
+struct WallSurfaceMesh {
+    std::vector<Vec3> vertices;
+    std::vector<std::array<std::uint32_t, 3>> triangles;  ///< counter-clockwise seen from the normal
+};
+
+/// The surfaces of every wall, in wall order; [lo, hi] bounds what infinite planes cover.
+std::vector<WallSurfaceMesh> wallSurfaceMeshes(const Walls& walls, const Vec3& lo, const Vec3& hi);
 
 }  // namespace rubble
