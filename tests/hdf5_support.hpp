@@ -1,4 +1,5 @@
-// Reading the HDF5 outputs in the test suites: whether a dataset exists, and a whole 1-D double dataset.
+// Reading the HDF5 outputs in the test suites: whether a dataset exists, its shape, and a whole
+// dataset as doubles.
 #pragma once
 
 #include <hdf5.h>
@@ -26,7 +27,25 @@ inline bool hasDataset(const std::filesystem::path& file, const std::string& nam
     return found;
 }
 
-/// The 1-D double dataset `name` of `file` (empty when the file or the dataset is missing).
+/// The dimensions of the dataset `name` of `file` (empty when the file or the dataset is missing).
+inline std::vector<hsize_t> datasetShape(const std::filesystem::path& file, const std::string& name) {
+    std::vector<hsize_t> dims;
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return dims;
+    if (linkExists(f, name)) {
+        const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+        const hid_t space = H5Dget_space(d);
+        dims.resize(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
+        H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+        H5Sclose(space);
+        H5Dclose(d);
+    }
+    H5Fclose(f);
+    return dims;
+}
+
+/// The dataset `name` of `file` as doubles in row-major order, whatever its shape and number type
+/// (empty when the file or the dataset is missing).
 inline std::vector<double> readSeries(const std::filesystem::path& file, const std::string& name) {
     std::vector<double> values;
     const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);

@@ -6,8 +6,10 @@
 #include "rubble/engine/io/fields_writer.hpp"
 #include "rubble/engine/io/timeseries_writer.hpp"
 #include "rubble/engine/coupling/coupling_engines.hpp"
+#include "rubble/engine/dem/contact_network.hpp"
 #include "rubble/engine/simulation.hpp"
 
+#include <Eigen/Geometry>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
@@ -82,7 +84,8 @@ public:
     RunOutput(const Scene& scene, const std::filesystem::path& dir, const OutputSettings& settings,
               const std::vector<NodeMonitor>& monitors, bool progress, SceneRecorder* recorder)
         : timeseries_(dir / "timeseries.h5", withRecorder(seriesNames(scene, monitors), recorder)), monitors_(monitors),
-          progress_(progress ? std::make_unique<ProgressBar>() : nullptr), groups_(forceGroups(scene)), recorder_(recorder) {
+          progress_(progress ? std::make_unique<ProgressBar>() : nullptr), groups_(forceGroups(scene)), recorder_(recorder),
+          settings_(settings) {
         for (const EnergyTerm& t : kEnergyTerms)
             if (writesTerm(scene, t)) {
                 const std::string series = "energy/" + std::string(t.name);
@@ -151,9 +154,46 @@ public:
 private:
     void writeSnapshot(const Scene& scene) {
         const Particles& p = scene.particles;
-        if (p.size() > 0) fields_->writeParticles(scene.time, p.x, p.v, p.w, p.r, p.id);
+        if (p.size() > 0) {
+            fields_->writeParticles(scene.time, p.x, p.v, p.w, p.r, p.id);
+            if (settings_.particle_forces) fields_->writeParticleForces(scene.time, p.f_record, p.t_record);
+            if (settings_.contact_network) {
+                const dem::ContactNetwork network = dem::contactNetwork(scene);
+                fields_->writeContacts(scene.time, network.pairs, network.normal_force);
+            }
+        }
+        if (settings_.wall_meshes) writeWalls(scene);
         if (!scene.mesh.empty()) writeMesh(scene);
         last_snapshot_step_ = scene.step;
+    }
+
+    /// The walls as surfaces; infinite planes cover what the run has reached so far (particles,
+    /// mesh, finite walls), a tenth of its diagonal beyond.
+    void writeWalls(const Scene& scene) {
+        const Particles& p = scene.particles;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            reach_.extend(p.x[i] - Vec3::Constant(p.r[i]));
+            reach_.extend(p.x[i] + Vec3::Constant(p.r[i]));
+        }
+        for (const Vec3& x : scene.mesh.nodes.x) reach_.extend(x);
+        for (const WallPrimitive& prim : scene.walls.primitives) {
+            if (prim.kind == WallPrimitive::Kind::Plane) continue;
+            reach_.extend(prim.a);
+            reach_.extend(prim.b);
+            if (prim.kind == WallPrimitive::Kind::Triangle) reach_.extend(prim.c);
+        }
+        for (const Wall& w : scene.walls.walls)
+            if (w.is_box) reach_.extend(w.box_min).extend(w.box_max);
+        Eigen::AlignedBox3d cover = reach_;
+        if (cover.isEmpty())
+            for (const WallPrimitive& prim : scene.walls.primitives) cover.extend(prim.a);
+        const double pad = cover.diagonal().norm() > 0.0 ? 0.1 * cover.diagonal().norm() : 1.0;
+        const std::vector<WallSurfaceMesh> meshes =
+                wallSurfaceMeshes(scene.walls, cover.min() - Vec3::Constant(pad), cover.max() + Vec3::Constant(pad));
+        std::vector<io::WallSurface> surfaces;
+        for (std::size_t w = 0; w < meshes.size(); ++w)
+            surfaces.push_back({scene.walls.walls[w].name, meshes[w].vertices, meshes[w].triangles});
+        fields_->writeWalls(scene.time, surfaces);
     }
 
     void writeMesh(const Scene& scene) {
@@ -172,6 +212,7 @@ private:
         m.beams = mesh.beams.nodes;
         m.beam_alive = mesh.beams.alive;
         m.beam_axial_force = mesh.beams.axial_force;
+        m.eroded = settings_.eroded_elements;
         fields_->writeMesh(scene.time, m);
     }
 
@@ -187,6 +228,8 @@ private:
     SceneRecorder* recorder_;
     std::vector<WallForce> last_mesh_;
     std::vector<double> peak_mesh_;
+    OutputSettings settings_;
+    Eigen::AlignedBox3d reach_;  ///< what the run has reached, for the planes' display extent
 };
 
 /// Internal and hourglass work held by the alive elements of each building component (the hexahedra
@@ -309,6 +352,7 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
     std::unique_ptr<SceneRecorder> recorder;
     if (!loaded.building.sets.empty()) recorder = std::make_unique<DamageIndicators>(loaded.building, scene.mesh);
     else if (loaded.flume) recorder = std::make_unique<FlumeRecorder>(*loaded.flume);
+    if (loaded.output.fields && loaded.output.particle_forces) scene.particles.enableForceRecord();
     Simulation sim(scene);
     RunOutput output(scene, options.out_dir, loaded.output, loaded.monitors, options.progress, recorder.get());
     const RunOutcome outcome = sim.run(output);

@@ -44,7 +44,28 @@ void readOutput(TableReader t, OutputSettings& o) {
     o.fields = t.boolean("fields", o.fields);
     o.fields_interval = t.number("fields_interval", 0.0, Range::nonNegative());
     o.final_particles = t.boolean("final_particles", o.final_particles);
+    o.particle_forces = t.boolean("particle_forces", o.particle_forces);
+    o.contact_network = t.boolean("contact_network", o.contact_network);
+    o.wall_meshes = t.boolean("wall_meshes", o.wall_meshes);
+    o.eroded_elements = t.boolean("eroded_elements", o.eroded_elements);
+    const std::pair<const char*, bool> extras[] = {{"particle_forces", o.particle_forces},
+                                                   {"contact_network", o.contact_network},
+                                                   {"wall_meshes", o.wall_meshes},
+                                                   {"eroded_elements", o.eroded_elements}};
+    for (const auto& [key, on] : extras)
+        if (on && !o.fields) t.fail(key, "true", "adds to the fields snapshots: needs output.fields = true");
     t.finish();
+}
+
+/// The [output] extras that the scene has nothing to show for are refused.
+void checkOutputExtras(const LoadedScene& out) {
+    const OutputSettings& o = out.output;
+    const Scene& s = out.scene;
+    const auto refuse = [&](const char* key, const char* why) { throw sceneError(out.file, std::string("output.") + key, "true", why); };
+    if (o.particle_forces && s.particles.size() == 0) refuse("particle_forces", "the scene has no particles");
+    if (o.contact_network && s.particles.size() == 0) refuse("contact_network", "the scene has no particles");
+    if (o.wall_meshes && s.walls.empty()) refuse("wall_meshes", "the scene has no walls");
+    if (o.eroded_elements && s.mesh.empty()) refuse("eroded_elements", "the scene has no finite-element mesh");
 }
 
 /// Contact keys shared by [contact] and each wall; `base` supplies what is not given.
@@ -372,6 +393,7 @@ LoadedScene buildScene(LoadedScene out, const std::filesystem::path& path, const
         throw sceneError(out.file, "coupling", "", "couples particles with a mesh: the scene needs both [particles] and [fem]");
     readCoupling(root.table("coupling"), out.scene, out.flume ? out.flume->barrier_contact : particle_contact);
     out.monitors = readMonitors(root.tableArray("monitors"), out.scene.mesh);
+    checkOutputExtras(out);
     root.finish();
     return out;
 }

@@ -20,6 +20,11 @@ struct OutputSettings {
     bool fields = true;             ///< fields.h5 + fields.xdmf snapshots
     double fields_interval = 0.0;   ///< 0 = ten output intervals
     bool final_particles = false;   ///< particles_final.csv (id,x,y,z,r,vx,vy,vz,wx,wy,wz)
+    // Extras of the fields snapshots, each off unless asked for (fields_writer.hpp has the datasets):
+    bool particle_forces = false;   ///< contact force and torque per particle
+    bool contact_network = false;   ///< particle–particle contact pairs with their normal force
+    bool wall_meshes = false;       ///< the walls as triangle surfaces
+    bool eroded_elements = false;   ///< the eroded flag per element and a grid of the eroded elements
 };
 
 struct LoadedScene {
