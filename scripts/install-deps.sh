@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs, with apt-get and idempotently, every Debian package rubble's build, tests and plots use.
 #   scripts/install-deps.sh          build + test dependencies
-#   scripts/install-deps.sh --peers  also LIGGGHTS and YADE, for `make bench` peer comparisons
+#   scripts/install-deps.sh --peers     also LIGGGHTS and YADE, for `make bench` peer comparisons
+#   scripts/install-deps.sh --paraview  also ParaView (pvpython), for the ctest "paraview" check of fields.xdmf
+# The flags combine; ParaView is large, so only --paraview pulls it.
 set -euo pipefail
 
 packages=(
@@ -13,9 +15,13 @@ packages=(
   libopenmpi-dev openmpi-bin
   python3 python3-h5py python3-matplotlib python3-numpy
 )
-if [[ "${1:-}" == "--peers" ]]; then
-  packages+=(liggghts yade time)
-fi
+for flag in "$@"; do
+  case "$flag" in
+    --peers) packages+=(liggghts yade time) ;;
+    --paraview) packages+=(paraview) ;;
+    *) echo "install-deps: unknown flag '$flag' (--peers, --paraview)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

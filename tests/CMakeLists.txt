@@ -19,3 +19,18 @@ endfunction()
 rubble_test_suite(rubble_unit_tests unit "unit")
 rubble_test_suite(rubble_validation_tests validation "validation")
 rubble_test_suite(rubble_cli_tests cli "cli")
+
+# ParaView's own readers on fields.xdmf (tests/paraview/paraview_check.py, label "paraview"): the
+# probe file of known values, then real runs. The script runs itself under pvpython; without one it
+# reports itself skipped (exit 77). scripts/install-deps.sh --paraview installs ParaView.
+add_executable(rubble_fields_probe paraview/fields_probe.cpp)
+target_link_libraries(rubble_fields_probe PRIVATE rubble_engine)
+find_program(RUBBLE_PVPYTHON pvpython)
+if(NOT RUBBLE_PVPYTHON)
+  message(STATUS "pvpython not found: the ParaView check (ctest -L paraview) will report itself skipped")
+endif()
+add_test(NAME ParaviewCheck.FieldsLandWhereTheirLabelsSay
+  COMMAND ${RUBBLE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraview_check.py
+    "--pvpython=$<$<BOOL:${RUBBLE_PVPYTHON}>:${RUBBLE_PVPYTHON}>" --probe $<TARGET_FILE:rubble_fields_probe>
+    --rubble $<TARGET_FILE:rubble> --source ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/paraview_check)
+set_tests_properties(ParaviewCheck.FieldsLandWhereTheirLabelsSay PROPERTIES LABELS "paraview" SKIP_RETURN_CODE 77 TIMEOUT 300)
