@@ -28,3 +28,18 @@ add_test(NAME Package.InstallBuildAgainstAndRun
     -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DBINDIR=${CMAKE_INSTALL_BINDIR}
     -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
 set_tests_properties(Package.InstallBuildAgainstAndRun PROPERTIES LABELS "package" TIMEOUT 600)
+
+# ParaView's own readers on fields.xdmf (tests/paraview/paraview_check.py, label "paraview"): the
+# probe file of known values, then real runs. The script runs itself under pvpython; without one it
+# reports itself skipped (exit 77). scripts/install-deps.sh --paraview installs ParaView.
+add_executable(rubble_fields_probe paraview/fields_probe.cpp)
+target_link_libraries(rubble_fields_probe PRIVATE rubble_engine)
+find_program(RUBBLE_PVPYTHON pvpython)
+if(NOT RUBBLE_PVPYTHON)
+  message(STATUS "pvpython not found: the ParaView check (ctest -L paraview) will report itself skipped")
+endif()
+add_test(NAME ParaviewCheck.FieldsLandWhereTheirLabelsSay
+  COMMAND ${RUBBLE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraview_check.py
+    "--pvpython=$<$<BOOL:${RUBBLE_PVPYTHON}>:${RUBBLE_PVPYTHON}>" --probe $<TARGET_FILE:rubble_fields_probe>
+    --rubble $<TARGET_FILE:rubble> --source ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/paraview_check)
+set_tests_properties(ParaviewCheck.FieldsLandWhereTheirLabelsSay PROPERTIES LABELS "paraview" SKIP_RETURN_CODE 77 TIMEOUT 300)
