@@ -1,4 +1,4 @@
-// `rubble run SCENE.toml [--set key=value]... [--threads N] [--out DIR] [--quiet] [--explain]`.
+// `rubble run SCENE.toml [--set key=value]... [--threads N] [--out DIR] [--quiet] [--explain] [--keys]`.
 #include "rubble/app/run_command.hpp"
 #include "rubble/app/scene_error.hpp"
 #include "rubble/app/subcommand.hpp"
@@ -19,11 +19,16 @@ struct RunArguments {
     RunOptions options;
     std::string out_dir;
     bool quiet = false;
+    bool keys = false;
 };
 
 int runCommand(RunArguments& a) {
     try {
         LoadedScene loaded = loadScene(a.scene_path, a.overrides);
+        if (a.keys) {
+            for (const auto& [key, value] : loaded.keys) std::cout << key << " = " << value << "\n";
+            return 0;
+        }
         a.options.out_dir = a.out_dir.empty() ? std::filesystem::path("out") / loaded.scene.name
                                               : std::filesystem::path(a.out_dir);
         a.options.progress = showProgress(a.quiet);
@@ -57,6 +62,8 @@ Subcommand addRunCommand(CLI::App& app) {
     run->add_option("-o,--out", a->out_dir, "run directory (default: out/<scene name>)");
     run->add_flag("-q,--quiet", a->quiet, "no progress output");
     run->add_flag("--explain", a->options.explain, "print the pipeline and time step, then stop");
+    run->add_flag("--keys", a->keys,
+                  "load the scene (no run) and print every key the loader reads, as dotted.key = value (defaults included)");
     return {run, [a] { return runCommand(*a); }};
 }
 

@@ -373,6 +373,7 @@ LoadedScene buildScene(LoadedScene out, const std::filesystem::path& path, const
     readCoupling(root.table("coupling"), out.scene, out.flume ? out.flume->barrier_contact : particle_contact);
     out.monitors = readMonitors(root.tableArray("monitors"), out.scene.mesh);
     root.finish();
+    out.keys = root.keys().entries();
     return out;
 }
 

@@ -1,6 +1,7 @@
 // TableReader: validated typed access to TOML values with unknown-key detection.
 #include "rubble/app/toml_reader.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -22,6 +23,30 @@ std::string rangeText(const Range& r) {
     return "must be " + lo + " and " + hi;
 }
 
+/// Shortest text that reads back to the same double (the --keys listing).
+std::string exactNumber(double v) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
+
+std::string vectorText(const Eigen::Vector3d& v) {
+    return "[" + exactNumber(v[0]) + ", " + exactNumber(v[1]) + ", " + exactNumber(v[2]) + "]";
+}
+
+template <class T, class F>
+std::string listText(const std::vector<T>& items, F text) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < items.size(); ++k) out += (k ? ", " : "") + text(items[k]);
+    return out + "]";
+}
+
+std::string tripleText(const std::array<long long, 3>& t) {
+    return "[" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) + "]";
+}
+
+constexpr const char* kNotSet = "(not set)";
+
 bool inRange(double v, const Range& r) {
     if (!std::isfinite(v)) return false;
     if (r.lo_open ? !(v > r.lo) : !(v >= r.lo)) return false;
@@ -41,8 +66,15 @@ std::string describeValue(const toml::node& node) {
     return s.str();
 }
 
-TableReader::TableReader(const toml::table* table, std::string prefix, std::string file)
-    : table_(table), prefix_(std::move(prefix)), file_(std::move(file)) {}
+void KeyLog::record(const std::string& key, std::string value) {
+    const auto [it, fresh] = index_.emplace(key, entries_.size());
+    if (fresh) entries_.emplace_back(key, std::move(value));
+    else entries_[it->second].second = std::move(value);
+}
+
+TableReader::TableReader(const toml::table* table, std::string prefix, std::string file, std::shared_ptr<KeyLog> log)
+    : table_(table), prefix_(std::move(prefix)), file_(std::move(file)),
+      log_(log ? std::move(log) : std::make_shared<KeyLog>()) {}
 
 bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
 
@@ -57,22 +89,29 @@ void TableReader::fail(const std::string& key, const std::string& value, const s
 
 std::optional<double> TableReader::optionalNumber(const std::string& key, Range range) {
     const toml::node* n = node(key);
-    if (!n) return std::nullopt;
+    if (!n) {
+        record(key, kNotSet);
+        return std::nullopt;
+    }
     double v = 0.0;
     if (auto f = n->as_floating_point()) v = f->get();
     else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
     else fail(key, describeValue(*n), "must be a number");
     if (!std::isfinite(v)) fail(key, describeValue(*n), "must be a finite number");
     if (!inRange(v, range)) fail(key, describeValue(*n), rangeText(range));
+    record(key, exactNumber(v));
     return v;
 }
 
 double TableReader::number(const std::string& key, double fallback, Range range) {
-    return optionalNumber(key, range).value_or(fallback);
+    const double v = optionalNumber(key, range).value_or(fallback);
+    record(key, exactNumber(v));
+    return v;
 }
 
 long long TableReader::integer(const std::string& key, long long fallback, long long lo, long long hi) {
     const toml::node* n = node(key);
+    record(key, std::to_string(fallback));
     if (!n) return fallback;
     long long v = 0;
     if (auto i = n->as_integer()) v = i->get();
@@ -80,21 +119,25 @@ long long TableReader::integer(const std::string& key, long long fallback, long 
         v = static_cast<long long>(f->get());
     else fail(key, describeValue(*n), "must be an integer");
     if (v < lo || v > hi) fail(key, describeValue(*n), "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+    record(key, std::to_string(v));
     return v;
 }
 
 bool TableReader::boolean(const std::string& key, bool fallback) {
     const toml::node* n = node(key);
-    if (!n) return fallback;
-    if (auto b = n->as_boolean()) return b->get();
-    fail(key, describeValue(*n), "must be true or false");
+    const bool v = n && n->as_boolean() ? n->as_boolean()->get() : fallback;
+    if (n && !n->as_boolean()) fail(key, describeValue(*n), "must be true or false");
+    record(key, v ? "true" : "false");
+    return v;
 }
 
 std::string TableReader::string(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) {
     const toml::node* n = node(key);
+    record(key, '"' + fallback + '"');
     if (!n) return fallback;
     auto s = n->as_string();
     if (!s) fail(key, describeValue(*n), "must be a string");
+    record(key, '"' + s->get() + '"');
     if (!allowed.empty()) {
         for (const auto& a : allowed)
             if (a == s->get()) return a;
@@ -122,15 +165,18 @@ bool toVector3(const toml::node& n, Eigen::Vector3d& out) {
 
 Eigen::Vector3d TableReader::vector3(const std::string& key, const Eigen::Vector3d& fallback) {
     const toml::node* n = node(key);
+    record(key, vectorText(fallback));
     if (!n) return fallback;
     Eigen::Vector3d v;
     if (!toVector3(*n, v)) fail(key, describeValue(*n), "must be an array of three finite numbers");
+    record(key, vectorText(v));
     return v;
 }
 
 std::vector<Eigen::Vector3d> TableReader::vectorList(const std::string& key) {
     const toml::node* n = node(key);
     std::vector<Eigen::Vector3d> out;
+    record(key, "[]");
     if (!n) return out;
     auto arr = n->as_array();
     if (!arr) fail(key, describeValue(*n), "must be an array of [x, y, z] arrays");
@@ -140,12 +186,14 @@ std::vector<Eigen::Vector3d> TableReader::vectorList(const std::string& key) {
             fail(key + "[" + std::to_string(k) + "]", describeValue(*arr->get(k)), "must be an array of three finite numbers");
         out.push_back(v);
     }
+    record(key, listText(out, vectorText));
     return out;
 }
 
 std::vector<double> TableReader::numberList(const std::string& key, Range range) {
     const toml::node* n = node(key);
     std::vector<double> out;
+    record(key, "[]");
     if (!n) return out;
     auto arr = n->as_array();
     if (!arr) fail(key, describeValue(*n), "must be an array of numbers");
@@ -159,12 +207,14 @@ std::vector<double> TableReader::numberList(const std::string& key, Range range)
         if (!inRange(v, range)) fail(key + "[" + std::to_string(k) + "]", describeValue(e), rangeText(range));
         out.push_back(v);
     }
+    record(key, listText(out, exactNumber));
     return out;
 }
 
 std::vector<std::array<long long, 3>> TableReader::indexTriples(const std::string& key) {
     const toml::node* n = node(key);
     std::vector<std::array<long long, 3>> out;
+    record(key, "[]");
     if (!n) return out;
     auto arr = n->as_array();
     if (!arr) fail(key, describeValue(*n), "must be an array of [i, j, k] index triples");
@@ -180,12 +230,14 @@ std::vector<std::array<long long, 3>> TableReader::indexTriples(const std::strin
         if (!ok) fail(key + "[" + std::to_string(k) + "]", describeValue(*arr->get(k)), "must be three integer indices");
         out.push_back(tri);
     }
+    record(key, listText(out, tripleText));
     return out;
 }
 
 std::array<long long, 3> TableReader::integerTriple(const std::string& key, const std::array<long long, 3>& fallback,
                                                     long long lo, long long hi) {
     const toml::node* n = node(key);
+    record(key, tripleText(fallback));
     if (!n) return fallback;
     auto arr = n->as_array();
     std::array<long long, 3> out{};
@@ -199,15 +251,16 @@ std::array<long long, 3> TableReader::integerTriple(const std::string& key, cons
     for (long long v : out)
         if (v < lo || v > hi)
             fail(key, describeValue(*n), "each entry must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    record(key, tripleText(out));
     return out;
 }
 
 TableReader TableReader::table(const std::string& key) {
     const toml::node* n = node(key);
-    if (!n) return TableReader(nullptr, fullKey(key), file_);
+    if (!n) return TableReader(nullptr, fullKey(key), file_, log_);
     auto t = n->as_table();
     if (!t) fail(key, describeValue(*n), "must be a table");
-    return TableReader(t, fullKey(key), file_);
+    return TableReader(t, fullKey(key), file_, log_);
 }
 
 std::vector<TableReader> TableReader::tableArray(const std::string& key) {
@@ -217,7 +270,7 @@ std::vector<TableReader> TableReader::tableArray(const std::string& key) {
     auto arr = n->as_array();
     if (!arr || !arr->is_array_of_tables()) fail(key, describeValue(*n), "must be an array of tables ([[" + fullKey(key) + "]])");
     for (std::size_t k = 0; k < arr->size(); ++k)
-        out.emplace_back(arr->get(k)->as_table(), fullKey(key) + "." + std::to_string(k), file_);
+        out.emplace_back(arr->get(k)->as_table(), fullKey(key) + "." + std::to_string(k), file_, log_);
     return out;
 }
 

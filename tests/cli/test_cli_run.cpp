@@ -1,7 +1,7 @@
 // `rubble run` contracts, checked against the built executable in per-test temporary folders:
 // --help, exit codes (0 ok, 2 bad input with one stderr line naming file/key/value, 3 unstable),
 // the run directory (summary.json keys, HDF5/XDMF, resolved scene.toml, no *.tmp left),
-// --quiet, --explain, and bitwise-repeatable state digests across runs and thread counts.
+// --quiet, --explain, --keys, and bitwise-repeatable state digests across runs and thread counts.
 #include "cli/cli_support.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -46,7 +47,7 @@ TEST(CliRun, HelpExitsZero) {
     const fs::path dir = freshFolder();
     const Result r = runRubble(dir, "run --help");
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    for (const char* option : {"--set", "--threads", "--out", "--quiet", "--explain"})
+    for (const char* option : {"--set", "--threads", "--out", "--quiet", "--explain", "--keys"})
         EXPECT_TRUE(contains(r.out, option)) << "help lacks " << option << ":\n" << r.out;
     const Result top = runRubble(dir, "--help");
     EXPECT_EQ(top.exit_code, 0) << top.err;
@@ -193,6 +194,31 @@ TEST(CliRun, ExplainPrintsThePipelineWithoutWritingARunDirectory) {
     const Result no_out = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --explain");
     ASSERT_EQ(no_out.exit_code, 0) << no_out.err;
     EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(CliRun, KeysListsEveryKeyReadWithItsResolvedValueWithoutRunning) {
+    const fs::path dir = freshFolder();
+    const Result r = runRubble(dir, "run " + quoted(kPacking) + " " + kTiny + " --keys --out " + quoted((dir / "run").string()));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "run")) << "--keys loads the scene and stops";
+    std::istringstream lines(r.out);
+    std::map<std::string, std::string> keys;
+    for (std::string line; std::getline(lines, line);) {
+        const auto eq = line.find(" = ");
+        ASSERT_NE(eq, std::string::npos) << "not `dotted.key = value`: " << line;
+        EXPECT_TRUE(keys.emplace(line.substr(0, eq), line.substr(eq + 3)).second) << "listed twice: " << line;
+    }
+    EXPECT_EQ(keys["simulation.end_time"], "0.01") << "the --set value, as resolved";
+    EXPECT_EQ(keys["particles.d_max"], "0.02") << "the file's value";
+    EXPECT_EQ(keys["simulation.max_overlap_ratio"], "0.5") << "a default the file does not give";
+    EXPECT_EQ(keys["contact.clip_tension"], "true") << "a default the file does not give";
+    EXPECT_EQ(keys["particles.source"], "\"generate\"");
+    EXPECT_EQ(keys["walls.0.name"], "\"container\"") << "array-of-tables entries are numbered";
+    EXPECT_EQ(keys["walls.0.friction"], "0.5");
+    EXPECT_EQ(keys.count("walls"), 0u) << "tables are listed by their keys";
+    // A scene the loader refuses is refused with --keys too.
+    const Result bad = runRubble(dir, "run " + quoted(kPacking) + " --set simulation.endtime=1 --keys");
+    expectRefused(bad, {kPacking, "simulation.endtime"});
 }
 
 TEST(CliRun, SameSceneTwiceGivesTheSameStateDigest) {

@@ -36,6 +36,8 @@ struct LoadedScene {
     BuildingMonitors building;
     /// The flume (particles.source = "flume") as its recorder needs it.
     std::optional<FlumeLayout> flume;
+    /// Every key the loader read, with its resolved value (`rubble run SCENE --keys`).
+    std::vector<std::pair<std::string, std::string>> keys;
 };
 
 /// Applies "a.b.c=value" (value parsed as TOML, else taken as a string; numeric segments index arrays).

@@ -1,5 +1,6 @@
 // Typed, validated reads from one TOML table that remember which keys were used, so that unknown
-// keys (typos) are refused with the file and the full dotted key.
+// keys (typos) are refused with the file and the full dotted key, and that log every key queried
+// with its resolved value (`rubble run SCENE --keys`).
 #pragma once
 
 #include "rubble/app/scene_error.hpp"
@@ -8,9 +9,12 @@
 #include <toml++/toml.h>
 
 #include <limits>
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rubble::app {
@@ -26,9 +30,24 @@ struct Range {
     static Range open(double a, double b) { return {a, b, true, true}; }
 };
 
+/// Every key a reader and the readers it hands out queried, as the full dotted key (array-of-tables
+/// entries numbered: `fem.materials.0.fc`) with its value as resolved: the file's or an override's,
+/// else the default (TOML-like text; "(not set)" for an optional key without a default). In the
+/// order first read; a key read again keeps its place and takes the later value.
+class KeyLog {
+public:
+    void record(const std::string& key, std::string value);
+    const std::vector<std::pair<std::string, std::string>>& entries() const { return entries_; }
+
+private:
+    std::vector<std::pair<std::string, std::string>> entries_;
+    std::map<std::string, std::size_t> index_;
+};
+
 class TableReader {
 public:
-    TableReader(const toml::table* table, std::string prefix, std::string file);
+    /// `log` collects the keys read (a fresh one when null); sub-readers share their parent's.
+    TableReader(const toml::table* table, std::string prefix, std::string file, std::shared_ptr<KeyLog> log = nullptr);
 
     bool has(const std::string& key) const;
     double number(const std::string& key, double fallback, Range range = {});
@@ -51,12 +70,16 @@ public:
     [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const;
     std::string fullKey(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
     const std::string& file() const { return file_; }
+    /// The keys this reader and its sub-readers have read so far.
+    const KeyLog& keys() const { return *log_; }
 
 private:
     const toml::node* node(const std::string& key);
+    void record(const std::string& key, std::string value) { log_->record(fullKey(key), std::move(value)); }
     const toml::table* table_;
     std::string prefix_, file_;
     std::set<std::string> used_;
+    std::shared_ptr<KeyLog> log_;
 };
 
 /// Parses a TOML file; a missing file or a syntax error is a SceneError naming the file (and line:column).
