@@ -1,7 +1,7 @@
 // Error against run time for the coupling's time step (simulation.dt_safety on the penalty
 // springs): a 5 mm sphere at 1 m/s on a free steel block, eta 0.3, over 16 phases of first touch
 // within a step: restitution against the no-tension law's closed form, the energy balance, the
-// steps per contact and the wall time. Prints a markdown table (docs/measured.md "DEM-FEM coupling").
+// steps per contact and the wall time. Prints a markdown table (docs/accuracy.md "DEM–FEM coupling").
 #include "coupling_fixtures.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // Error against run time for the DEM time step (the dt_safety knob): restitution error of a
 // head-on collision and energy drift of an elastic gas, with the steps per contact and the wall
-// time they cost. Prints a markdown table (docs/measured.md "Error against run time").
+// time they cost. Prints a markdown table (docs/accuracy.md "DEM: the time step").
 #include "dem_fixtures.hpp"
 
 #include <chrono>

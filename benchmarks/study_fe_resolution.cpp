@@ -1,7 +1,7 @@
 // Error against run time for the FE mesh resolution and the hourglass form: the static tip
 // deflection of the end-loaded hexahedral cantilever (2 m x 0.1 m x 0.1 m, 1 kN) against
 // Timoshenko, for 1, 2, 4 and 8 elements through the depth, with the steps and the wall time the
-// dynamic relaxation took. Prints a markdown table (docs/measured.md "Error against run time: FE mesh").
+// dynamic relaxation took. Prints a markdown table (docs/accuracy.md "Mesh resolution and hourglass form").
 #include "fem_fixtures.hpp"
 
 #include <chrono>

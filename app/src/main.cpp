@@ -11,7 +11,7 @@
 
 int main(int argc, char** argv) {
     // Freed rebuild buffers stay in the heap for the next rebuild instead of returning to the
-    // kernel: faulting fresh pages in is expensive on virtual machines (docs/measured.md).
+    // kernel: faulting fresh pages in is expensive on virtual machines (docs/performance.md).
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     CLI::App app{"rubble: CPU DEM-FEM solver for debris avalanches striking RC buildings"};

@@ -74,7 +74,7 @@ struct Impact {
 
 /// A 5 mm sphere at 1 m/s onto the top face of a free steel block (no gravity, no friction), first
 /// touch after a gap (which sets where in a step it falls); dt_safety 0.02 as the DEM restitution
-/// tests (docs/measured.md "Error against run time" has other steps).
+/// tests (docs/accuracy.md "DEM–FEM coupling" has other steps).
 inline Impact sphereOnFreeBlock(double eta, double dt_safety = 0.02, double gap = 1e-5) {
     const materials::ElasticIsotropic steel(7850.0, 200e9, 0.3);
     Scene s = blockScene(Vec3::Zero(), Vec3(0.1, 0.1, 0.05), {2, 2, 1}, steel, meshContact(eta), Vec3::Zero());

@@ -80,7 +80,7 @@ inline double headOnRestitution(double eta, bool clip, double dt_safety = 0.02, 
     const double v0 = 0.5;
     s.particles.add(Vec3(-kRadius - gap, 0, 0), Vec3(v0, 0, 0), kRadius, kDensity, bulk(), 0);
     s.particles.add(Vec3(kRadius + gap, 0, 0), Vec3(-v0, 0, 0), kRadius, kDensity, bulk(), 0);
-    s.settings.dt_safety = dt_safety;  // 0.02: ~150 steps per contact; docs/measured.md has e against dt_safety
+    s.settings.dt_safety = dt_safety;  // 0.02: ~150 steps per contact; docs/accuracy.md has e against dt_safety
     Simulation sim(s);
     runTo(sim, s, 0.02);  // approach (0.4 ms) + contact (~1 ms) + separation
     const auto& p = s.particles;
@@ -94,7 +94,7 @@ inline double wallRestitution(double eta, bool clip, double dt_safety = 0.02) {
     addPlaneWall(s, Vec3::Zero(), Vec3::UnitZ(), frictionless(eta, clip));
     const double v0 = 0.5;
     s.particles.add(Vec3(0, 0, kRadius + 1e-4), Vec3(0, 0, -v0), kRadius, kDensity, bulk(), 0);
-    s.settings.dt_safety = dt_safety;  // 0.02: ~150 steps per contact; docs/measured.md has e against dt_safety
+    s.settings.dt_safety = dt_safety;  // 0.02: ~150 steps per contact; docs/accuracy.md has e against dt_safety
     Simulation sim(s);
     runTo(sim, s, 0.02);
     return s.particles.v[0].z() / v0;
@@ -122,7 +122,7 @@ inline Scene gasInABox(double damping, double friction, std::size_t count = 1000
     if (box) s.walls.addBoxContainer(s.addWall("box", c), spec.lo, spec.hi, false);
     s.settings.output_interval = 1e-3;
     // 0.05 x the single-contact critical step: the energy error per collision falls steeply with dt
-    // (docs/measured.md, "Error against run time", has the drift at other steps).
+    // (docs/accuracy.md, "DEM: the time step", has the drift at other steps).
     s.settings.dt_safety = 0.05;
     return s;
 }

@@ -107,7 +107,7 @@ TEST(BuildingImpact, ResponseGrowsWithSpeedAndFlowHeight) {
 
 TEST(BuildingImpact, ForceAfterTheSurgeHasTheHydrodynamicScale) {
     // A stiff elastic building (the scene's stiff_elastic, here at concrete's 30 GPa: the force's
-    // windows are those of 300 GPa within their scatter, docs/measured.md, at a third of the steps), a block
+    // windows are those of 300 GPa within their scatter, docs/accuracy.md, at a third of the steps), a block
     // 6 m long so that it still arrives over the window, and a frictionless ground so that the
     // block reaches the face at v rather than braked by the ground.
     const double v = 6.0, h = 3.0, rho = 1800.0;

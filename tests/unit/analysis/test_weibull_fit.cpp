@@ -76,7 +76,7 @@ TEST(WeibullFit, RecoversExactCurves) {
 TEST(WeibullFit, RecoversTheStudysCurvesFromTwoPercentNoise) {
     // V_i (1 + 0.02 N(0, 1)) at 500 intensities over the rising part, fitted with the weights
     // 1 / (0.02 V_i)^2 that make least squares the maximum-likelihood estimate for that noise. (Without
-    // weights a is determined only to about mean(ln x) times the error of b: docs/commands.md, "rubble analyze".)
+    // weights a is determined only to about mean(ln x) times the error of b: docs/physics.md, "Analysis".)
     for (const PublishedCurve& p : kPublishedCurves) {
         const WeibullCurve truth{p.a, p.b};
         const auto x = risingPart(truth, 500);

@@ -34,7 +34,7 @@ struct DamageAssessment {
     int table_row = 1;           ///< row of Table 7 (1 .. 10, top to bottom) that applied
 };
 
-/// Classifies one case. Conventions (documented in docs/commands.md, "rubble analyze"): the indicators are taken by magnitude;
+/// Classifies one case. Conventions (documented in docs/physics.md, "Analysis"): the indicators are taken by magnitude;
 /// a value exactly on a threshold belongs to the less damaged side (delta = 1/550 is in the first
 /// interval, as Table 7 prints "<= 1/550"; each later interval is (lower, upper]; D_wall = 0.001 or
 /// D_column = 0.01 / 0.40 does not exceed its threshold). Where both D_wall and D_column exceed in the
