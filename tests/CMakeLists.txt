@@ -19,3 +19,9 @@ endfunction()
 rubble_test_suite(rubble_unit_tests unit "unit")
 rubble_test_suite(rubble_validation_tests validation "validation")
 rubble_test_suite(rubble_cli_tests cli "cli")
+# The docs do not rot: every `rubble` command, option and scene key that README.md and docs/*.md
+# show exists in the built executable, and every scene key is documented (label "docs", seconds).
+add_test(NAME DocsShowOnlyWhatExists
+         COMMAND ${RUBBLE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
+                 --rubble $<TARGET_FILE:rubble> --source ${CMAKE_SOURCE_DIR})
+set_tests_properties(DocsShowOnlyWhatExists PROPERTIES LABELS "docs" TIMEOUT 120)
