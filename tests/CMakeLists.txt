@@ -43,3 +43,10 @@ add_test(NAME ParaviewCheck.FieldsLandWhereTheirLabelsSay
     "--pvpython=$<$<BOOL:${RUBBLE_PVPYTHON}>:${RUBBLE_PVPYTHON}>" --probe $<TARGET_FILE:rubble_fields_probe>
     --rubble $<TARGET_FILE:rubble> --source ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/paraview_check)
 set_tests_properties(ParaviewCheck.FieldsLandWhereTheirLabelsSay PROPERTIES LABELS "paraview" SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The docs do not rot: every `rubble` command, option and scene key that README.md and docs/*.md
+# show exists in the built executable, and every scene key is documented (label "docs", seconds).
+add_test(NAME DocsShowOnlyWhatExists
+         COMMAND ${RUBBLE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
+                 --rubble $<TARGET_FILE:rubble> --source ${CMAKE_SOURCE_DIR})
+set_tests_properties(DocsShowOnlyWhatExists PROPERTIES LABELS "docs" TIMEOUT 120)

@@ -395,6 +395,7 @@ LoadedScene buildScene(LoadedScene out, const std::filesystem::path& path, const
     out.monitors = readMonitors(root.tableArray("monitors"), out.scene.mesh);
     checkOutputExtras(out);
     root.finish();
+    out.keys = root.keys().entries();
     return out;
 }
 
