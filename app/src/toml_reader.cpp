@@ -30,8 +30,11 @@ std::string exactNumber(double v) {
     return std::string(buffer, result.ptr);
 }
 
+// Appended piece by piece: GCC 12 reports a false -Wrestrict on a chain of operator+ (bug 105329).
 std::string vectorText(const Eigen::Vector3d& v) {
-    return "[" + exactNumber(v[0]) + ", " + exactNumber(v[1]) + ", " + exactNumber(v[2]) + "]";
+    std::string out = "[";
+    for (int i = 0; i < 3; ++i) out.append(i ? ", " : "").append(exactNumber(v[i]));
+    return out.append("]");
 }
 
 template <class T, class F>
@@ -42,7 +45,9 @@ std::string listText(const std::vector<T>& items, F text) {
 }
 
 std::string tripleText(const std::array<long long, 3>& t) {
-    return "[" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) + "]";
+    std::string out = "[";
+    for (int i = 0; i < 3; ++i) out.append(i ? ", " : "").append(std::to_string(t[i]));
+    return out.append("]");
 }
 
 constexpr const char* kNotSet = "(not set)";
