@@ -13,6 +13,9 @@ function(rubble_test_suite name dir labels)
     target_compile_definitions(${name} PRIVATE
       RUBBLE_BINARY="$<TARGET_FILE:rubble>" RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       RUBBLE_PLOT_PYTHON="${RUBBLE_PLOT_PYTHON}")
+    # The suites run the `rubble` executable (RUBBLE_BINARY) and compare with the build they link:
+    # building a suite builds that executable too, so both name the same commit.
+    add_dependencies(${name} rubble)
     gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()

@@ -145,4 +145,20 @@ TEST(CliIdentity, PlotScriptsRefuseAFileOfAnotherFormatNamingTheBuildThatWroteIt
     EXPECT_FALSE(fs::exists(run / "run.png"));
 }
 
+TEST(CliIdentity, ProgressGoesToStderrAndResultsToStdout) {
+    // A terminal on stderr (script(1) gives the command a pseudo-terminal), stdout into a file.
+    if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "script(1) is not installed";
+    const fs::path dir = freshFolder();
+    const std::string run = quoted(RUBBLE_BINARY) + " run " + quoted(kPacking) +
+                            " --set particles.count=2000 --set simulation.end_time=0.3 -o " + quoted((dir / "run").string()) +
+                            " > " + quoted((dir / "stdout.txt").string());
+    // The command in double quotes: its paths are single-quoted.
+    const std::string cmd = "script -qec \"" + run + "\" " + quoted((dir / "terminal.txt").string()) + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "terminal.txt");
+    const std::string terminal = readText(dir / "terminal.txt"), out = readText(dir / "stdout.txt");
+    EXPECT_TRUE(contains(terminal, "steps/s")) << "the progress bar on the terminal:\n" << terminal;
+    EXPECT_TRUE(contains(out, "rubble run: 2000 particles")) << out;
+    EXPECT_FALSE(contains(out, "\r")) << "no progress on stdout: " << out;
+}
+
 }  // namespace
