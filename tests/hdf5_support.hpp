@@ -4,6 +4,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -60,6 +61,44 @@ inline std::vector<double> readSeries(const std::filesystem::path& file, const s
     }
     H5Fclose(f);
     return values;
+}
+
+/// The scalar string attribute `name` of the object `id` (a file, group or dataset); "" when absent.
+inline std::string stringAttribute(hid_t id, const char* name) {
+    std::string value;
+    if (H5Aexists(id, name) <= 0) return value;
+    const hid_t a = H5Aopen(id, name, H5P_DEFAULT);
+    const hid_t type = H5Aget_type(a);
+    std::vector<char> text(H5Tget_size(type) + 1, '\0');
+    const hid_t memory = H5Tcopy(H5T_C_S1);
+    H5Tset_size(memory, text.size());
+    if (H5Aread(a, memory, text.data()) >= 0) value = text.data();
+    H5Tclose(memory);
+    H5Tclose(type);
+    H5Aclose(a);
+    return value;
+}
+
+/// The root string attribute `name` of `file` ("" when the file or the attribute is missing).
+inline std::string rootAttribute(const std::filesystem::path& file, const char* name) {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return "";
+    const std::string value = stringAttribute(f, name);
+    H5Fclose(f);
+    return value;
+}
+
+/// Writes a scalar fixed-length string attribute `name` = `value` on the object `id`; false on failure.
+inline bool writeStringAttribute(hid_t id, const char* name, const std::string& value) {
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, std::max<std::size_t>(1, value.size()));
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(id, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const bool written = a >= 0 && H5Awrite(a, type, value.c_str()) >= 0;
+    if (a >= 0) H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(type);
+    return written;
 }
 
 }  // namespace rubble::test

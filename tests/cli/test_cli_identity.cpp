@@ -25,6 +25,8 @@ using rubble::test::contains;
 using rubble::test::freshFolder;
 using rubble::test::quoted;
 using rubble::test::readText;
+using rubble::test::rootAttribute;
+using rubble::test::writeStringAttribute;
 using rubble::test::runRubble;
 
 const std::string kPacking = std::string(RUBBLE_SOURCE_DIR) + "/scenes/packing.toml";
@@ -39,26 +41,6 @@ std::string firstLine(const std::string& command) {
     }
     while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
     return line;
-}
-
-/// A root string attribute of an HDF5 file ("" when absent).
-std::string rootAttribute(const fs::path& file, const char* name) {
-    std::string value;
-    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0) return value;
-    if (H5Aexists(f, name) > 0) {
-        const hid_t a = H5Aopen(f, name, H5P_DEFAULT);
-        const hid_t type = H5Aget_type(a);
-        std::vector<char> text(H5Tget_size(type) + 1, '\0');
-        const hid_t memory = H5Tcopy(H5T_C_S1);
-        H5Tset_size(memory, text.size());
-        if (H5Aread(a, memory, text.data()) >= 0) value = text.data();
-        H5Tclose(memory);
-        H5Tclose(type);
-        H5Aclose(a);
-    }
-    H5Fclose(f);
-    return value;
 }
 
 TEST(CliIdentity, VersionNamesTheVersionTheCommitTheBuildAndTheSimdWidth) {
@@ -122,16 +104,8 @@ TEST(CliIdentity, PlotScriptsRefuseAFileOfAnotherFormatNamingTheBuildThatWroteIt
         const hid_t f = H5Fcreate((run / "timeseries.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
         ASSERT_GE(f, 0);
         for (const auto& [name, value] : {std::pair{"format", "rubble-timeseries-9"}, std::pair{"rubble_version", "9.1.0"},
-                                          std::pair{"rubble_commit", "abcdefabcdef"}}) {
-            const hid_t type = H5Tcopy(H5T_C_S1);
-            H5Tset_size(type, std::string(value).size());
-            const hid_t space = H5Screate(H5S_SCALAR);
-            const hid_t a = H5Acreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-            H5Awrite(a, type, value);
-            H5Aclose(a);
-            H5Sclose(space);
-            H5Tclose(type);
-        }
+                                          std::pair{"rubble_commit", "abcdefabcdef"}})
+            EXPECT_TRUE(writeStringAttribute(f, name, value)) << name;
         H5Fclose(f);
     }
     const std::string cmd = quoted(RUBBLE_PLOT_PYTHON) + " " + quoted(std::string(RUBBLE_SOURCE_DIR) + "/scripts/plots/plot_run.py") +

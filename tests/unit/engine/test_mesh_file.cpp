@@ -4,6 +4,7 @@
 #include "rubble/engine/io/atomic_file.hpp"
 #include "rubble/engine/io/mesh_file.hpp"
 
+#include "hdf5_support.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -101,31 +102,8 @@ std::size_t countOf(const std::string& text, const std::string& needle) {
 
 // --- making files through the HDF5 C API -------------------------------------------------------
 
-void writeStringAttribute(hid_t file, const char* name, const char* value) {
-    const hid_t type = H5Tcopy(H5T_C_S1);
-    H5Tset_size(type, std::strlen(value));
-    const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t attribute = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-    ASSERT_GE(attribute, 0);
-    EXPECT_GE(H5Awrite(attribute, type, value), 0);
-    H5Aclose(attribute);
-    H5Sclose(space);
-    H5Tclose(type);
-}
+void writeFormatAttribute(hid_t file, const char* format) { EXPECT_TRUE(rubble::test::writeStringAttribute(file, "format", format)); }
 
-void writeFormatAttribute(hid_t file, const char* format) { writeStringAttribute(file, "format", format); }
-
-/// A root string attribute ("" when absent).
-std::string rootString(hid_t file, const char* name) {
-    if (H5Aexists(file, name) <= 0) return "";
-    const hid_t attribute = H5Aopen(file, name, H5P_DEFAULT);
-    const hid_t type = H5Aget_type(attribute);
-    std::vector<char> text(H5Tget_size(type) + 1, '\0');
-    EXPECT_GE(H5Aread(attribute, type, text.data()), 0);
-    H5Tclose(type);
-    H5Aclose(attribute);
-    return std::string(text.data());
-}
 
 /// Writes `values` as a rows x columns dataset (columns 0: 1-D) of the given file type.
 template <class T>
@@ -208,9 +186,9 @@ TEST(MeshFile, RoundTripIsExactWithComponentsAndBeams) {
     expectDataset("/beams", {3, 2}, H5T_STD_U32LE);
     expectDataset("/beam_diameter", {3}, H5T_IEEE_F64LE);
     expectDataset("/beam_component", {3}, H5T_STD_U8LE);
-    EXPECT_EQ(rootString(file, "format"), "rubble-mesh-1");
-    EXPECT_EQ(rootString(file, "rubble_version"), rubble::buildInfo().version);
-    EXPECT_EQ(rootString(file, "rubble_commit"), rubble::buildInfo().commit);
+    EXPECT_EQ(rubble::test::stringAttribute(file, "format"), "rubble-mesh-1");
+    EXPECT_EQ(rubble::test::stringAttribute(file, "rubble_version"), rubble::buildInfo().version);
+    EXPECT_EQ(rubble::test::stringAttribute(file, "rubble_commit"), rubble::buildInfo().commit);
     H5Fclose(file);
 }
 
@@ -382,8 +360,8 @@ TEST(MeshFile, ReadingRefusesAFileLackingHexahedraOrTheFormat) {
         const hid_t file = H5Fcreate(other.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
         ASSERT_GE(file, 0);
         writeFormatAttribute(file, "rubble-mesh-2");
-        writeStringAttribute(file, "rubble_version", "9.9.9");
-        writeStringAttribute(file, "rubble_commit", "0123456789ab");
+        EXPECT_TRUE(rubble::test::writeStringAttribute(file, "rubble_version", "9.9.9"));
+        EXPECT_TRUE(rubble::test::writeStringAttribute(file, "rubble_commit", "0123456789ab"));
         H5Fclose(file);
     }
     message = readError(other);
