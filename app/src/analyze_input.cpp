@@ -1,12 +1,12 @@
 // Reads the cases of `rubble analyze` (issue "Analysis", item 1): run directories' summary.json
 // (DESIGN.md "Run directory": sample {v, h, rho[, probability]}, response {drift_ratio_rear, d_wall, d_column}) or a CSV.
-#include "rubble/app/json_identity.hpp"
-#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/analyze_input.hpp"
 
 #include "rubble/analysis/case_table_csv.hpp"
 #include "rubble/analysis/input_error.hpp"
+#include "rubble/app/json_identity.hpp"
 #include "rubble/app/scene_error.hpp"
+#include "rubble/engine/io/file_format.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,10 +1,10 @@
 // analysis.json of `rubble analyze` (DESIGN.md: cases, curves, exceedance, surface), every number of the
 // analysis; non-finite or missing values are null.
-#include "rubble/app/json_identity.hpp"
-#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/analyze_output.hpp"
 
 #include "rubble/analysis/published_values.hpp"
+#include "rubble/app/json_identity.hpp"
+#include "rubble/engine/io/file_format.hpp"
 
 #include <nlohmann/json.hpp>
 

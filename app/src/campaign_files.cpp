@@ -1,13 +1,13 @@
 // Run records, campaign.h5, and the campaign's analysis and report.md.
-#include "rubble/app/json_identity.hpp"
-#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/campaign_files.hpp"
 
 #include "rubble/analysis/campaign_analysis.hpp"
 #include "rubble/analysis/fit_error.hpp"
 #include "rubble/app/analyze_output.hpp"
+#include "rubble/app/json_identity.hpp"
 #include "rubble/app/plot_script.hpp"
 #include "rubble/engine/io/atomic_file.hpp"
+#include "rubble/engine/io/file_format.hpp"
 #include "rubble/engine/io/timeseries_writer.hpp"
 
 #include <nlohmann/json.hpp>

@@ -20,10 +20,8 @@ void requireFormat(const nlohmann::json& document, std::string_view expected, co
         return document.is_object() && document.contains(key) && document[key].is_string() ? document[key].get<std::string>()
                                                                                             : std::string();
     };
-    const std::string version = text("rubble_version");
     try {
-        io::requireFormat(file, text("format"), expected,
-                          version.empty() ? std::string() : "rubble " + version + " (commit " + text("rubble_commit") + ")");
+        io::requireFormat(file, text("format"), expected, text("rubble_version"), text("rubble_commit"));
     } catch (const std::runtime_error& e) {
         throw SceneError(e.what());
     }

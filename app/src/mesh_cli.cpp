@@ -2,14 +2,14 @@
 // the study's building from parameters (PAPER.md §8) to DIR/mesh.h5 + mesh.xdmf (ParaView) +
 // mesh_summary.json + mesh.png (front and side elevations, scripts/plots/plot_mesh.py), with counts
 // by component and the mesh quality printed.
-#include "rubble/app/json_identity.hpp"
-#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/building_scene.hpp"
+#include "rubble/app/json_identity.hpp"
 #include "rubble/app/plot_script.hpp"
 #include "rubble/app/scene_error.hpp"
 #include "rubble/app/scene_loader.hpp"
 #include "rubble/app/subcommand.hpp"
 #include "rubble/engine/io/atomic_file.hpp"
+#include "rubble/engine/io/file_format.hpp"
 #include "rubble/engine/io/mesh_file.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,14 +1,14 @@
 // `rubble run`: output sink (timeseries, fields, progress bar), summary.json, final CSV.
-#include "rubble/app/json_identity.hpp"
-#include "rubble/engine/io/file_format.hpp"
 #include "rubble/app/run_command.hpp"
 
+#include "rubble/app/json_identity.hpp"
 #include "rubble/app/progress_bar.hpp"
-#include "rubble/engine/io/atomic_file.hpp"
-#include "rubble/engine/io/fields_writer.hpp"
-#include "rubble/engine/io/timeseries_writer.hpp"
 #include "rubble/engine/coupling/coupling_engines.hpp"
 #include "rubble/engine/dem/contact_network.hpp"
+#include "rubble/engine/io/atomic_file.hpp"
+#include "rubble/engine/io/fields_writer.hpp"
+#include "rubble/engine/io/file_format.hpp"
+#include "rubble/engine/io/timeseries_writer.hpp"
 #include "rubble/engine/simulation.hpp"
 
 #include <Eigen/Geometry>

@@ -7,8 +7,10 @@
 namespace rubble::io {
 
 void requireFormat(const std::filesystem::path& file, std::string_view found, std::string_view expected,
-                   const std::string& written_by) {
+                   std::string_view version, std::string_view commit) {
     if (found == expected) return;
+    const std::string written_by =
+            version.empty() ? std::string() : "rubble " + std::string(version) + " (commit " + std::string(commit) + ")";
     const std::string reads = "this build (rubble " + buildInfo().version + ") reads \"" + std::string(expected) + "\"";
     if (found.empty())
         throw std::runtime_error(file.string() + ": names no format (expected \"" + std::string(expected) +

@@ -292,12 +292,8 @@ public:
     }
 
     void checkFormat() const {
-        const std::string format = readStringAttribute(file_.get(), "format", path_);
-        if (format != kMeshFormat) {
-            std::string writer = readStringAttribute(file_.get(), "rubble_version", path_);
-            if (!writer.empty()) writer = "rubble " + writer + " (commit " + readStringAttribute(file_.get(), "rubble_commit", path_) + ")";
-            requireFormat(path_, format, kMeshFormat, writer);
-        }
+        const auto attribute = [&](const char* name) { return readStringAttribute(file_.get(), name, path_); };
+        requireFormat(path_, attribute("format"), kMeshFormat, attribute("rubble_version"), attribute("rubble_commit"));
     }
 
     bool has(const char* name) const { return H5Lexists(file_.get(), name, H5P_DEFAULT) > 0; }

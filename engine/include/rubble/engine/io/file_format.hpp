@@ -20,8 +20,8 @@ inline constexpr std::string_view kFlumeFormat = "rubble-flume-1";             /
 
 /// Refuses a file whose format is not `expected`: throws std::runtime_error naming the file, the
 /// format found (or that there is none) and the one this build reads, and the build that wrote it
-/// when `written_by` names one.
+/// (its `rubble_version` and `rubble_commit`) when the file names one.
 void requireFormat(const std::filesystem::path& file, std::string_view found, std::string_view expected,
-                   const std::string& written_by = "");
+                   std::string_view version, std::string_view commit);
 
 }  // namespace rubble::io
