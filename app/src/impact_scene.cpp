@@ -26,6 +26,7 @@ RelaxationSettings readRelaxation(TableReader t) {
     r.time = t.number("time", r.time, Range::nonNegative());
     r.mass_damping = t.number("mass_damping", r.mass_damping, Range::positive());
     r.tolerance = t.number("tolerance", r.tolerance, {0.0, 1.0, true, true});
+    r.residual = t.number("residual", r.residual, {0.0, 1.0, true, true});
     t.finish();
     return r;
 }
@@ -41,6 +42,23 @@ struct RelaxationWatch final : OutputSink {
         peak = std::max(peak, last);
     }
 };
+
+/// RMS over the free node components of the out-of-balance force (FeNodes::f: gravity, element
+/// and tie forces of the last step) over the RMS of the weight on the same components.
+double outOfBalance(const FeMesh& mesh, const Vec3& gravity) {
+    const FeNodes& n = mesh.nodes;
+    double residual = 0.0, weight = 0.0;
+    for (std::size_t k = 0; k < n.size(); ++k) {
+        if (n.orphan[k] || !(n.mass[k] > 0.0)) continue;
+        for (int i = 0; i < 3; ++i) {
+            if (n.prescribed[k] & (1u << i)) continue;
+            residual += n.f[k][i] * n.f[k][i];
+            const double w = n.mass[k] * gravity[i];
+            weight += w * w;
+        }
+    }
+    return weight > 0.0 ? std::sqrt(residual / weight) : 0.0;
+}
 
 }  // namespace
 
@@ -59,14 +77,16 @@ RelaxationResult relaxUnderGravity(Scene& scene, const RelaxationSettings& setti
     RelaxationWatch watch;
     try {
         Simulation sim(fe);
-        // Chunks of ten output intervals: stop when the energy is down to the tolerance of its peak.
+        // One output interval at a time: stop once the kinetic energy is down to the tolerance of its
+        // peak and the out-of-balance force to the residual tolerance of the weight.
         while (fe.time < settings.time * (1.0 - 1e-12)) {
-            fe.settings.end_time = std::min(settings.time, fe.time + 10.0 * fe.settings.output_interval);
+            fe.settings.end_time = std::min(settings.time, fe.time + fe.settings.output_interval);
             const RunOutcome out = sim.run(watch);
             result.steps += out.steps;
             if (!out.stable)
                 throw SceneRefused("relaxation.time", "relaxation.time: the building went unstable under its own weight: " + out.reason);
-            if (watch.peak > 0.0 && watch.last < settings.tolerance * watch.peak) {
+            if (watch.peak > 0.0 && watch.last < settings.tolerance * watch.peak &&
+                outOfBalance(fe.mesh, fe.settings.gravity) < settings.residual) {
                 result.converged = true;
                 break;
             }
@@ -79,6 +99,7 @@ RelaxationResult relaxUnderGravity(Scene& scene, const RelaxationSettings& setti
     result.time = fe.time;
     result.kinetic_ratio = watch.peak > 0.0 ? watch.last / watch.peak : 0.0;
     FeMesh& mesh = fe.mesh;
+    result.residual = outOfBalance(mesh, fe.settings.gravity);
     for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
         result.max_displacement = std::max(result.max_displacement, (mesh.nodes.x[n] - mesh.nodes.x0[n]).norm());
         mesh.nodes.v[n].setZero();

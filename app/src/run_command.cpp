@@ -371,7 +371,8 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
     if (relaxed.ran)
         j["relaxation"] = {{"time", relaxed.time},           {"steps", relaxed.steps},
                            {"wall_seconds", relaxed.wall_seconds}, {"converged", relaxed.converged},
-                           {"kinetic_ratio", relaxed.kinetic_ratio}, {"max_displacement", relaxed.max_displacement}};
+                           {"kinetic_ratio", relaxed.kinetic_ratio}, {"max_displacement", relaxed.max_displacement},
+                           {"residual", relaxed.residual}};
     j["end_time"] = scene.time;
     j["dt"] = scene.dt;
     j["critical_dt"] = sim.critical().dt;

@@ -80,26 +80,30 @@ private:
 
 class TieTransferEngine final : public Engine {
 public:
-    TieTransferEngine(const FeMesh& mesh, FeWorkspace& ws) : plan_(buildTieTransferPlan(mesh)), ws_(ws) {}
+    explicit TieTransferEngine(FeWorkspace& ws) : ws_(ws) {}
     std::string name() const override {
-        return "BeamInSolid(" + std::to_string(plan_.slot_begin.size() - 1) + " tied nodes: force transfer N_I f)";
+        return "BeamInSolid(" + std::to_string(ws_.tie_plan.tie.size()) + " tied nodes in " + std::to_string(ws_.tie_plan.groups()) +
+               " hosts: force transfer N_I f)";
     }
     Stage stage() const override { return Stage::Constraints; }
     void step(Scene& scene, StepState&) override {
         scene.energy.running.eroded += releaseTiesOfErodedHosts(scene.mesh);
-        transferTiedForces(scene.mesh, plan_, ws_.slot_force);
+        transferTiedForces(scene.mesh, ws_.tie_plan, ws_.slot_force);
     }
 
 private:
-    TieTransferPlan plan_;
     FeWorkspace& ws_;
 };
 
 class TieFollowEngine final : public Engine {
 public:
+    explicit TieFollowEngine(const FeWorkspace& ws) : ws_(ws) {}
     std::string name() const override { return "BeamInSolid(tied nodes follow hosts: x, v = sum N_I x_I, v_I)"; }
     Stage stage() const override { return Stage::Integration; }
-    void step(Scene& scene, StepState&) override { followHosts(scene.mesh); }
+    void step(Scene& scene, StepState&) override { followHosts(scene.mesh, ws_.tie_plan); }
+
+private:
+    const FeWorkspace& ws_;
 };
 
 class BeamRotationEngine final : public Engine {
@@ -147,12 +151,13 @@ void addBeamEngines(Scene& scene, FeWorkspace& ws, Pipeline& pipeline) {
             throw SceneRefused("fem.loads", "fem.loads: node " + std::to_string(load.node) +
                                                 " is a beam node tied into a solid (it follows its host hexahedron); "
                                                 "load the host's nodes instead");
-    pipeline.add(std::make_unique<TieTransferEngine>(mesh, ws));
+    ws.tie_plan = buildTieTransferPlan(mesh);
+    pipeline.add(std::make_unique<TieTransferEngine>(ws));
 }
 
-void addBeamNodeEngines(Scene& scene, FeWorkspace& /*ws*/, Pipeline& pipeline) {
+void addBeamNodeEngines(Scene& scene, FeWorkspace& ws, Pipeline& pipeline) {
     const FeMesh& mesh = scene.mesh;
-    if (mesh.beams.ties.size() > 0) pipeline.add(std::make_unique<TieFollowEngine>());
+    if (mesh.beams.ties.size() > 0) pipeline.add(std::make_unique<TieFollowEngine>(ws));
     if (mesh.beams.rotations.size() > 0) pipeline.add(std::make_unique<BeamRotationEngine>(mesh));
 }
 

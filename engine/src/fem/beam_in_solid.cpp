@@ -245,58 +245,91 @@ double releaseTiesOfErodedHosts(FeMesh& mesh) {
     return energy;
 }
 
+std::vector<Index> tieHostGroups(const BeamInSolidTies& ties) {
+    std::vector<Index> hosts(ties.host.begin(), ties.host.end());
+    std::sort(hosts.begin(), hosts.end());
+    hosts.erase(std::unique(hosts.begin(), hosts.end()), hosts.end());
+    return hosts;
+}
+
 TieTransferPlan buildTieTransferPlan(const FeMesh& mesh) {
     const BeamInSolidTies& ties = mesh.beams.ties;
     const Beams& beams = mesh.beams;
     TieTransferPlan plan;
     plan.tie_slot_offset = 8 * mesh.hexahedra.size() + 2 * beams.size();
-    // Tied node -> its beam slots.
+    // Entries: the ties by host group, each group's ties in tie order.
+    const std::vector<Index> hosts = tieHostGroups(ties);
+    plan.group_begin.assign(hosts.size() + 1, 0);
+    std::vector<Index> group_of(ties.size());
+    for (Index t = 0; t < ties.size(); ++t) {
+        group_of[t] = static_cast<Index>(std::lower_bound(hosts.begin(), hosts.end(), ties.host[t]) - hosts.begin());
+        ++plan.group_begin[group_of[t] + 1];
+    }
+    for (std::size_t g = 0; g < hosts.size(); ++g) plan.group_begin[g + 1] += plan.group_begin[g];
+    plan.tie.resize(ties.size());
+    std::vector<Index> next(plan.group_begin.begin(), plan.group_begin.end() - 1);
+    for (Index t = 0; t < ties.size(); ++t) plan.tie[next[group_of[t]]++] = t;
+    plan.weight.resize(ties.size());
+    for (std::size_t i = 0; i < ties.size(); ++i) plan.weight[i] = ties.weight[plan.tie[i]];
+    // Each entry's beam slots: the slots of its tied node, in slot order.
     constexpr Index kNone = std::numeric_limits<Index>::max();
-    std::vector<Index> tie_of(mesh.nodes.size(), kNone);
-    for (Index t = 0; t < ties.size(); ++t) tie_of[ties.node[t]] = t;
+    std::vector<Index> entry_of(mesh.nodes.size(), kNone);
+    for (Index i = 0; i < ties.size(); ++i) entry_of[ties.node[plan.tie[i]]] = i;
     plan.slot_begin.assign(ties.size() + 1, 0);
     for (const auto& e : beams.nodes)
         for (Index n : e)
-            if (tie_of[n] != kNone) ++plan.slot_begin[tie_of[n] + 1];
-    for (std::size_t t = 0; t < ties.size(); ++t) plan.slot_begin[t + 1] += plan.slot_begin[t];
+            if (entry_of[n] != kNone) ++plan.slot_begin[entry_of[n] + 1];
+    for (std::size_t i = 0; i < ties.size(); ++i) plan.slot_begin[i + 1] += plan.slot_begin[i];
     plan.slot.resize(plan.slot_begin.back());
     std::vector<Index> cursor(plan.slot_begin.begin(), plan.slot_begin.end() - 1);
     const std::size_t offset = 8 * mesh.hexahedra.size();
     for (std::size_t b = 0; b < beams.size(); ++b)
         for (int k = 0; k < 2; ++k)
-            if (const Index t = tie_of[beams.nodes[b][k]]; t != kNone)
-                plan.slot[cursor[t]++] = static_cast<Index>(offset + 2 * b + k);
+            if (const Index i = entry_of[beams.nodes[b][k]]; i != kNone)
+                plan.slot[cursor[i]++] = static_cast<Index>(offset + 2 * b + k);
     return plan;
 }
 
 void transferTiedForces(const FeMesh& mesh, const TieTransferPlan& plan, std::span<Vec3> slot_force) {
     const BeamInSolidTies& ties = mesh.beams.ties;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ties.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t t = r.begin(); t != r.end(); ++t) {
-            Vec3* out = slot_force.data() + plan.tie_slot_offset + 8 * t;
-            Vec3 f = Vec3::Zero();
-            if (ties.active[t])
-                for (Index s = plan.slot_begin[t]; s != plan.slot_begin[t + 1]; ++s) f += slot_force[plan.slot[s]];
-            for (int i = 0; i < 8; ++i) out[i] = ties.weight[t][i] * f;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, plan.groups(), 512), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t g = r.begin(); g != r.end(); ++g) {
+            std::array<Vec3, 8> host_force;
+            for (Vec3& f : host_force) f.setZero();
+            for (Index i = plan.group_begin[g]; i != plan.group_begin[g + 1]; ++i) {
+                if (!ties.active[plan.tie[i]]) continue;
+                Vec3 f = Vec3::Zero();
+                for (Index s = plan.slot_begin[i]; s != plan.slot_begin[i + 1]; ++s) f += slot_force[plan.slot[s]];
+                for (int k = 0; k < 8; ++k) host_force[k] += plan.weight[i][k] * f;
+            }
+            std::copy(host_force.begin(), host_force.end(), slot_force.begin() + plan.tie_slot_offset + 8 * g);
         }
     });
 }
 
-void followHosts(FeMesh& mesh) {
+void followHosts(FeMesh& mesh, const TieTransferPlan& plan) {
     const BeamInSolidTies& ties = mesh.beams.ties;
     FeNodes& nodes = mesh.nodes;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ties.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t t = r.begin(); t != r.end(); ++t) {
-            if (!ties.active[t]) continue;
-            const auto& conn = mesh.hexahedra.nodes[ties.host[t]];
-            const auto& w = ties.weight[t];
-            Vec3 x = Vec3::Zero(), v = Vec3::Zero();
-            for (int i = 0; i < 8; ++i) {
-                x += w[i] * nodes.x[conn[i]];
-                v += w[i] * nodes.v[conn[i]];
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, plan.groups(), 512), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t g = r.begin(); g != r.end(); ++g) {
+            const Index first = plan.group_begin[g], end = plan.group_begin[g + 1];
+            const auto& conn = mesh.hexahedra.nodes[ties.host[plan.tie[first]]];
+            std::array<Vec3, 8> hx, hv;
+            for (int k = 0; k < 8; ++k) {
+                hx[k] = nodes.x[conn[k]];
+                hv[k] = nodes.v[conn[k]];
             }
-            nodes.x[ties.node[t]] = x;
-            nodes.v[ties.node[t]] = v;
+            for (Index i = first; i != end; ++i) {
+                const Index t = plan.tie[i];
+                if (!ties.active[t]) continue;
+                Vec3 x = Vec3::Zero(), v = Vec3::Zero();
+                for (int k = 0; k < 8; ++k) {
+                    x += plan.weight[i][k] * hx[k];
+                    v += plan.weight[i][k] * hv[k];
+                }
+                nodes.x[ties.node[t]] = x;
+                nodes.v[ties.node[t]] = v;
+            }
         }
     });
 }

@@ -3,6 +3,7 @@
 // (-alpha m v, dynamic relaxation), prescribed velocity components, and the central difference
 // v(n+1/2) = v(n-1/2) + a(n) (dt_prev + dt) / 2, x(n+1) = x(n) + v(n+1/2) dt.
 #include "rubble/engine/fem/fem_passes.hpp"
+#include "rubble/engine/fem/beam_in_solid.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -27,9 +28,9 @@ void NodePassResult::join(const NodePassResult& o) {
 
 NodeSlots buildNodeSlots(const FeMesh& mesh) {
     const std::size_t n = mesh.nodes.size(), h = mesh.hexahedra.size(), b = mesh.beams.size();
-    const BeamInSolidTies& ties = mesh.beams.ties;
+    const std::vector<Index> tie_hosts = tieHostGroups(mesh.beams.ties);
     NodeSlots out;
-    out.load_offset = 8 * h + 2 * b + 8 * ties.size();
+    out.load_offset = 8 * h + 2 * b + 8 * tie_hosts.size();
     out.slots = out.load_offset + mesh.loads.size();
     for (const NodalLoad& l : mesh.loads) out.load_node.push_back(l.node);
     out.begin.assign(n + 1, 0);
@@ -37,7 +38,7 @@ NodeSlots buildNodeSlots(const FeMesh& mesh) {
         for (Index k : e) ++out.begin[k + 1];
     for (const auto& e : mesh.beams.nodes)
         for (Index k : e) ++out.begin[k + 1];
-    for (Index host : ties.host)
+    for (Index host : tie_hosts)
         for (Index k : mesh.hexahedra.nodes[host]) ++out.begin[k + 1];
     for (Index k : out.load_node) ++out.begin[k + 1];
     for (std::size_t k = 0; k < n; ++k) out.begin[k + 1] += out.begin[k];
@@ -47,9 +48,9 @@ NodeSlots buildNodeSlots(const FeMesh& mesh) {
         for (int k = 0; k < 8; ++k) out.slot[cursor[mesh.hexahedra.nodes[e][k]]++] = static_cast<Index>(8 * e + k);
     for (std::size_t e = 0; e < b; ++e)
         for (int k = 0; k < 2; ++k) out.slot[cursor[mesh.beams.nodes[e][k]]++] = static_cast<Index>(8 * h + 2 * e + k);
-    for (std::size_t t = 0; t < ties.size(); ++t)
+    for (std::size_t g = 0; g < tie_hosts.size(); ++g)
         for (int k = 0; k < 8; ++k)
-            out.slot[cursor[mesh.hexahedra.nodes[ties.host[t]][k]]++] = static_cast<Index>(8 * h + 2 * b + 8 * t + k);
+            out.slot[cursor[mesh.hexahedra.nodes[tie_hosts[g]][k]]++] = static_cast<Index>(8 * h + 2 * b + 8 * g + k);
     for (std::size_t l = 0; l < out.load_node.size(); ++l) out.slot[cursor[out.load_node[l]]++] = static_cast<Index>(out.load_offset + l);
     return out;
 }

@@ -30,19 +30,21 @@ ImpactSample readSample(TableReader t);
 /// starts from that state at t = 0. time = 0: no relaxation.
 struct RelaxationSettings {
     double time = 0.0;
-    double mass_damping = 100.0;  ///< 1/s; near critical for the slabs' first bending modes at 0.1-0.2 m
-    double tolerance = 1e-4;
+    double mass_damping = 400.0;  ///< 1/s; the building_impact.toml default (see physics.md)
+    double tolerance = 1e-4;      ///< kinetic energy / its peak
+    double residual = 1e-3;       ///< out-of-balance force / weight (RMS over the free components)
 };
 RelaxationSettings readRelaxation(TableReader t);
 
 struct RelaxationResult {
     bool ran = false;
-    bool converged = false;       ///< the kinetic energy fell below tolerance x its peak
+    bool converged = false;       ///< kinetic energy below tolerance x its peak and out-of-balance force below residual
     double time = 0.0;            ///< simulated, s
     std::uint64_t steps = 0;
     double wall_seconds = 0.0;
     double kinetic_ratio = 0.0;   ///< kinetic energy at the end / its peak
     double max_displacement = 0.0;///< largest node displacement under gravity, m
+    double residual = 0.0;        ///< out-of-balance force at the end / the weight (free components, RMS)
 };
 
 /// Runs the relaxation on scene.mesh (the particles wait); scene.mesh keeps the relaxed state with

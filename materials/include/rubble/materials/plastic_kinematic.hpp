@@ -65,10 +65,12 @@ public:
     /// stress lands on the yield surface.
     void update(UniaxialPoint& p, std::span<double> history) const {
         double& alpha = history[0];
-        const double rate = p.dt > 0.0 ? std::abs(p.strain_increment) / p.dt : 0.0;
-        const double k = m_.rate.factor(rate);
         const double trial = p.stress + m_.young * p.strain_increment;
         const double xi = trial - alpha;
+        // k >= 1, so a trial inside the static yield radius is elastic at any rate (no pow needed).
+        const bool inside_static = std::abs(xi) <= plasticKinematicYield(m_, 1.0, p.plastic_strain);
+        const double rate = p.dt > 0.0 ? std::abs(p.strain_increment) / p.dt : 0.0;
+        const double k = inside_static ? 1.0 : m_.rate.factor(rate);
         const double phi = std::abs(xi) - plasticKinematicYield(m_, k, p.plastic_strain);
         if (phi <= 0.0) {
             p.stress = trial;

@@ -58,23 +58,33 @@ double releaseTie(FeMesh& mesh, Index t);
 /// energy taken out, J. The erosion pass should call this right after it clears Hexahedra::alive.
 double releaseTiesOfErodedHosts(FeMesh& mesh);
 
-/// Fixed-order gather plan of the force transfer (rebuilt when the mesh changes shape): active
-/// ties grouped by host hexahedron in tie order, and each tied node's beam force slots.
+/// The distinct host hexahedra of the ties (released ones included), increasing. Host group g
+/// owns the transfer slots 8 H + 2 B + 8 g + k, k the host's node: the ties of one host share them.
+std::vector<Index> tieHostGroups(const BeamInSolidTies& ties);
+
+/// Fixed-order gather plan of the force transfer (rebuilt when the mesh changes shape): the ties
+/// grouped by host hexahedron (tieHostGroups), in tie order within a group, laid out in that order
+/// (so that one pass over the groups reads them in sequence): each tie's weights and beam slots.
 struct TieTransferPlan {
-    std::size_t tie_slot_offset = 0;  ///< slot of tie t, host node k: tie_slot_offset + 8 t + k
-    std::vector<Index> slot_begin;    ///< size ties + 1, into `slot` (indexed by tie)
-    std::vector<Index> slot;          ///< beam slots 8 H + 2 b + k of the tied node, increasing
+    std::size_t tie_slot_offset = 0;            ///< slot of host group g, host node k: tie_slot_offset + 8 g + k
+    std::vector<Index> group_begin;             ///< size groups + 1, into the entries below
+    std::vector<Index> tie;                     ///< entry -> its tie
+    std::vector<std::array<double, 8>> weight;  ///< entry -> N_k(xi) of its tie
+    std::vector<Index> slot_begin;              ///< size entries + 1, into `slot`
+    std::vector<Index> slot;                    ///< beam slots 8 H + 2 b + k of the entry's tied node, increasing
+
+    std::size_t groups() const { return group_begin.size() - 1; }
 };
 TieTransferPlan buildTieTransferPlan(const FeMesh& mesh);
 
-/// Writes, for every tie, N_k(xi) times the sum of the tied node's beam slot forces into its own
-/// slot 8 H + 2 B + 8 t + k (zero once released), which the node CSR gathers onto host node k.
-/// The hexahedron slots keep the element's own forces (its work account reads them). Runs after
-/// the element passes and before the node pass.
+/// Writes, for every host group, sum over its active ties of N_k(xi) times the sum of the tied
+/// node's beam slot forces into the group's slot 8 H + 2 B + 8 g + k (zero once all are released),
+/// which the node CSR gathers onto host node k. The hexahedron slots keep the element's own forces
+/// (its work account reads them). Runs after the element passes and before the node pass.
 void transferTiedForces(const FeMesh& mesh, const TieTransferPlan& plan, std::span<Vec3> slot_force);
 
-/// x = sum N_I x_I and v = sum N_I v_I for every active tie (after the node pass).
-void followHosts(FeMesh& mesh);
+/// x = sum N_I x_I and v = sum N_I v_I for every active tie (after the node pass), host by host.
+void followHosts(FeMesh& mesh, const TieTransferPlan& plan);
 
 }  // namespace fem
 }  // namespace rubble

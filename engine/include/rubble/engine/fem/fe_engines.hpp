@@ -4,6 +4,7 @@
 // some part's material can erode.
 #pragma once
 
+#include "rubble/engine/fem/beam_in_solid.hpp"
 #include "rubble/engine/fem/erosion.hpp"
 #include "rubble/engine/fem/fem_passes.hpp"
 #include "rubble/engine/pipeline.hpp"
@@ -16,6 +17,7 @@ namespace rubble::fem {
 struct FeWorkspace {
     NodeSlots slots;
     std::vector<Vec3> slot_force;
+    TieTransferPlan tie_plan;                ///< the beam-in-solid ties by host (with ties only)
     std::vector<std::uint32_t> use_count;    ///< alive elements per node (erosion only)
     std::vector<std::uint8_t> beam_counted;  ///< 1 once a dead beam's nodes were counted down
     ErosionStep last_erosion;                ///< what this step's erosion changed (for the face search)
