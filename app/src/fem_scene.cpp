@@ -101,6 +101,14 @@ HourglassControl readHourglass(TableReader& t) {
     return hg;
 }
 
+/// `thickness_points` of a solid part: 2 gives the thin elements of parts [first, end) two
+/// integration points through their thickness (FeMesh::useThicknessPoints).
+void readThicknessPoints(TableReader& t, FeMesh& mesh, Index first, Index end) {
+    const long long points = t.integer("thickness_points", 1, 1, 2);
+    if (points == 2)
+        for (Index p = first; p < end; ++p) mesh.useThicknessPoints(p);
+}
+
 Component readComponent(TableReader& t) {
     const std::vector<std::string> names(kComponentNames.begin(), kComponentNames.end());
     const std::string c = t.string("component", "none", names);
@@ -146,7 +154,8 @@ void readBlocks(std::vector<TableReader> tables, const MaterialTable& table, FeM
         std::vector<std::array<Index, 8>> elements(block.hexahedra.size());
         for (std::size_t e = 0; e < elements.size(); ++e)
             for (int k = 0; k < 8; ++k) elements[e][k] = map[block.hexahedra[e][k]];
-        mesh.addSolidPart(name, it->second, hg, elements, component);
+        const Index part = mesh.addSolidPart(name, it->second, hg, elements, component);
+        readThicknessPoints(t, mesh, part, part + 1);
         t.finish();
     }
 }
@@ -247,8 +256,10 @@ std::vector<Index> readMeshFiles(std::vector<TableReader> tables, const Material
             std::map<std::uint8_t, std::vector<std::array<Index, 8>>> by_component;
             for (std::size_t e = 0; e < data.hexahedra.size(); ++e)
                 by_component[data.hexahedron_component.empty() ? 0 : data.hexahedron_component[e]].push_back(shift(data.hexahedra[e]));
+            const Index first_part = static_cast<Index>(mesh.solid_parts.size());
             for (auto& [component, elements] : by_component)
                 mesh.addSolidPart(name + "/" + std::to_string(component), it->second, hg, elements, static_cast<Component>(component));
+            readThicknessPoints(t, mesh, first_part, static_cast<Index>(mesh.solid_parts.size()));
         }
         if (!data.beams.empty()) {
             const std::string mat = t.string("beam_material", "");

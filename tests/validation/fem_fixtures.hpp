@@ -22,6 +22,17 @@ inline Scene hexBlockScene(const Vec3& lo, const Vec3& hi, const std::array<int,
     return s;
 }
 
+/// The exact stress after one step of the linear velocity field v = grad x from zero stress:
+/// (lambda tr D I + 2 mu D) dt (xx yy zz xy yz zx), D the symmetric part of the gradient at the
+/// mid-step geometry, grad (I - dt/2 grad)^-1 (v = grad x(n) = grad (I - dt/2 grad)^-1 x(n-1/2)).
+inline materials::SymTensor patchStress(const materials::ElasticIsotropic& m, const Eigen::Matrix3d& grad, double dt) {
+    const Eigen::Matrix3d mid = grad * (Eigen::Matrix3d::Identity() - 0.5 * dt * grad).inverse();
+    const Eigen::Matrix3d d = 0.5 * (mid + mid.transpose());
+    const double lambda = m.lame(), mu = m.shear();
+    return {(lambda * d.trace() + 2 * mu * d(0, 0)) * dt, (lambda * d.trace() + 2 * mu * d(1, 1)) * dt,
+            (lambda * d.trace() + 2 * mu * d(2, 2)) * dt, 2 * mu * d(0, 1) * dt, 2 * mu * d(1, 2) * dt, 2 * mu * d(2, 0) * dt};
+}
+
 /// Indices of the nodes whose reference position satisfies `where`.
 inline std::vector<Index> nodesWhere(const FeMesh& mesh, const std::function<bool(const Vec3&)>& where) {
     std::vector<Index> out;

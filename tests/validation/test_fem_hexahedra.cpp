@@ -65,14 +65,8 @@ TEST(HexahedronPatch, LinearFieldGivesExactConstantStressAndNoHourglassForce) {
     const PatchResult stiff = runPatch({HourglassForm::Stiffness, 0.5}, grad, dt);
     const PatchResult damped = runPatch({HourglassForm::Viscous, 0.5}, grad, dt);
     const PatchResult physical = runPatch({HourglassForm::Physical, 1.0}, grad, dt);
-    // Exact: sigma = (lambda tr D I + 2 mu D) dt (rotation of a zero stress is zero), D the symmetric part of
-    // the gradient at the mid-step geometry: v = grad x(n) = grad (I - dt/2 grad)^-1 x(n-1/2).
-    const Eigen::Matrix3d mid = grad * (Eigen::Matrix3d::Identity() - 0.5 * dt * grad).inverse();
-    const Eigen::Matrix3d d = 0.5 * (mid + mid.transpose());
-    const double lambda = kSteel.lame(), mu = kSteel.shear();
-    const double expected[6] = {(lambda * d.trace() + 2 * mu * d(0, 0)) * dt, (lambda * d.trace() + 2 * mu * d(1, 1)) * dt,
-                                (lambda * d.trace() + 2 * mu * d(2, 2)) * dt, 2 * mu * d(0, 1) * dt,
-                                2 * mu * d(1, 2) * dt, 2 * mu * d(2, 0) * dt};
+    // Exact (rotation of a zero stress is zero).
+    const materials::SymTensor expected = patchStress(kSteel, grad, dt);
     const double scale = std::abs(expected[0]);
     for (const auto& s : viscous.stress)
         for (int k = 0; k < 6; ++k) EXPECT_NEAR(s[k], expected[k], 1e-12 * scale);

@@ -2,11 +2,13 @@
 // pipeline assembly; each part states the critical step its pass measured), the node update
 // (which books the FE terms of the energy ledger) and erosion.
 #include "rubble/engine/fem/fe_engines.hpp"
-#include "rubble/engine/number_text.hpp"
 
 #include "rubble/engine/fem/beam_engine.hpp"
 #include "rubble/engine/fem/fe_timestep.hpp"
+#include "rubble/engine/fem/thickness_axes.hpp"
+#include "rubble/engine/number_text.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace rubble::fem {
@@ -34,8 +36,14 @@ public:
     HexahedronPartEngine(const FeMesh& mesh, Index part, FeWorkspace& ws) : mesh_(mesh), part_(part), ws_(ws) {
         const SolidPart& p = mesh.solid_parts[part];
         std::ostringstream s;
-        s << "Hexahedra(part '" << p.name << "', " << (p.end - p.begin) << " ELFORM 1, " << materialName<Material>() << ", "
-          << hourglassName(p.hourglass) << ")";
+        const std::size_t thin =
+            p.thickness_points == 2
+                ? static_cast<std::size_t>(std::count_if(mesh.hexahedra.thickness_axis.begin() + p.begin, mesh.hexahedra.thickness_axis.begin() + p.end,
+                                                         [](std::uint8_t a) { return a != kNoThicknessAxis; }))
+                : 0;
+        s << "Hexahedra(part '" << p.name << "', " << (p.end - p.begin) << " ELFORM 1";
+        if (thin > 0) s << " (" << thin << " with two points through the thickness)";
+        s << ", " << materialName<Material>() << ", " << hourglassName(p.hourglass) << ")";
         name_ = s.str();
         const FeCriticalStep c = solidPartCriticalStep(mesh, p);
         limit_ = {c.dt, mesh.settings.dt_safety};

@@ -3,10 +3,27 @@
 
 #include "rubble/engine/fem/fem_passes.hpp"
 #include "rubble/engine/fem/hex8_kinematics.hpp"
+#include "rubble/engine/fem/thickness_axes.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace rubble {
+
+namespace {
+
+/// Sizes the two-point state to every hexahedron (new ones: no thin axis, zero state).
+void allocatePointState(Hexahedra& h) {
+    const std::size_t n = h.size();
+    h.thickness_axis.resize(n, fem::kNoThicknessAxis);
+    h.point_stress.resize(2 * n, materials::SymTensor{});
+    h.point_plastic_strain.resize(2 * n, 0.0);
+    h.point_damage.resize(2 * n, 0.0);
+    h.point_eroded.resize(2 * n, 0);
+    h.history_upper.resize(h.history.size(), 0.0);
+}
+
+}  // namespace
 
 Index FeMesh::addSolidPart(const std::string& name, const SolidMaterialModel& material, const HourglassControl& hourglass,
                            const std::vector<std::array<Index, 8>>& elements, Component component) {
@@ -47,8 +64,22 @@ Index FeMesh::addSolidPart(const std::string& name, const SolidMaterialModel& ma
         for (Index k : elements[e]) nodes.mass[k] += 0.125 * rho * volume;
     }
     h.history.resize(h.history.size() + elements.size() * part.history_stride, 0.0);
+    if (!h.thickness_axis.empty()) allocatePointState(h);
     solid_parts.push_back(std::move(part));
     return static_cast<Index>(solid_parts.size() - 1);
+}
+
+std::size_t FeMesh::useThicknessPoints(Index part_index) {
+    SolidPart& part = solid_parts.at(part_index);
+    Hexahedra& h = hexahedra;
+    for (Index e = part.begin; e != part.end; ++e)
+        if (h.stress[e] != materials::SymTensor{})
+            throw std::invalid_argument("part '" + part.name + "': two points through the thickness must be chosen before the first step");
+    allocatePointState(h);
+    const std::vector<std::uint8_t> axes = fem::thicknessAxes(*this, part_index);
+    std::copy(axes.begin(), axes.end(), h.thickness_axis.begin() + part.begin);
+    part.thickness_points = 2;
+    return static_cast<std::size_t>(std::count_if(axes.begin(), axes.end(), [](std::uint8_t a) { return a != fem::kNoThicknessAxis; }));
 }
 
 namespace fem {

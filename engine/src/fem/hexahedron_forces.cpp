@@ -14,6 +14,10 @@
 #include "rubble/engine/fem/simd_lanes.hpp"
 #include "rubble/engine/fem/fe_timestep.hpp"
 #include "rubble/engine/fem/hex8_kinematics.hpp"
+#include "rubble/engine/fem/thickness_axes.hpp"
+#include "history_rotation.hpp"
+#include "hourglass_forces.hpp"
+#include "two_point_hexahedron.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -44,53 +48,6 @@ namespace {
 // and the same results on any thread count).
 constexpr std::size_t kGrainBlocks = 32;
 
-/// Physical hourglass stiffness (see HourglassForm::Physical): the rates are taken to the frame of
-/// the element's axes (a1, a2 orthonormalised), the stored generalized forces advance there with
-/// the continuum stiffness of each mode, and come back to global components.
-template <class T>
-void physicalHourglass(const HexGradientsT<T>& g, double coefficient, double young, double shear, double dt,
-                       const T (&rate)[3][4], std::array<T, 12>& stored, T (&force)[3][4], T& work) {
-    using detail::cross;
-    using detail::dot;
-    T len[3];
-    for (int d = 0; d < 3; ++d) len[d] = 2.0 * sqrtOf(dot(g.axes[d], g.axes[d]));
-    std::array<T, 3> e[3];
-    const T inv0 = 2.0 / len[0];
-    for (int i = 0; i < 3; ++i) e[0][i] = g.axes[0][i] * inv0;
-    const T along = dot(g.axes[1], e[0]);
-    for (int i = 0; i < 3; ++i) e[1][i] = g.axes[1][i] - along * e[0][i];
-    const T inv1 = 1.0 / sqrtOf(dot(e[1], e[1]));
-    for (int i = 0; i < 3; ++i) e[1][i] *= inv1;
-    e[2] = cross(e[0], e[1]);
-    // Natural directions of modes xi eta, eta zeta, zeta xi.
-    constexpr int pair[3][2] = {{0, 1}, {1, 2}, {2, 0}};
-    work = 0.0;
-    for (int j = 0; j < 3; ++j) {
-        for (int a = 0; a < 4; ++a) {
-            T k;
-            if (a < 3) {
-                const int m = pair[a][0], n = pair[a][1];
-                if (j == m || j == n) {
-                    const int o = j == m ? n : m, w = 3 - m - n;
-                    k = (4.0 / 3.0 * young) * len[w] * len[o] / len[j];
-                } else {
-                    k = (4.0 / 3.0 * shear) * len[j] * (len[m] * len[m] + len[n] * len[n]) / (len[m] * len[n]);
-                }
-            } else {
-                const int p = (j + 1) % 3, q = (j + 2) % 3;
-                k = (4.0 / 9.0) * g.volume * (young / (len[j] * len[j]) + shear / (len[p] * len[p]) + shear / (len[q] * len[q]));
-            }
-            const T local_rate = e[j][0] * rate[0][a] + e[j][1] * rate[1][a] + e[j][2] * rate[2][a];
-            const T old = stored[4 * j + a];
-            const T now = old + (coefficient * dt) * k * local_rate;
-            stored[4 * j + a] = now;
-            work += 0.5 * (old + now) * local_rate;
-        }
-    }
-    for (int i = 0; i < 3; ++i)
-        for (int a = 0; a < 4; ++a) force[i][a] = e[0][i] * stored[a] + e[1][i] * stored[4 + a] + e[2][i] * stored[8 + a];
-}
-
 }  // namespace
 
 template <class Material>
@@ -105,6 +62,9 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
     const double bulk_speed_sq = material.bulk() / rho;
     const double c = std::sqrt(material.waveModulus() / rho);  // hypo-elastic stand-in: constant per part
     const double young = 9.0 * material.bulk() * material.shear() / (3.0 * material.bulk() + material.shear());
+    const HourglassConstants hc{hg, rho, c, material.waveModulus(), young, material.shear()};
+    const SolidPassConstants pc{hc, bulk_speed_sq, nearly_incompressible};
+    const bool two_point = part.thickness_points == 2;
     const std::size_t blocks = (part.end - part.begin + kLanes - 1) / kLanes;
     return tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, blocks, kGrainBlocks), ElementPassResult{},
@@ -114,14 +74,19 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                 const int width = static_cast<int>(std::min<std::size_t>(kLanes, part.end - base));
                 // Lanes of dead elements (and past the part's end) compute a copy of a live one and
                 // are discarded.
+                // Elements with two points through their thickness go one by one.
                 bool live[kLanes] = {};
                 int first_live = -1;
                 for (int l = 0; l < width; ++l) {
-                    live[l] = hex.alive[base + l] != 0;
-                    if (!live[l])
-                        for (int k = 0; k < 8; ++k) slot_force[8 * (base + l) + k].setZero();
-                    else if (first_live < 0)
-                        first_live = l;
+                    const std::size_t e = base + l;
+                    if (hex.alive[e] == 0) {
+                        for (int k = 0; k < 8; ++k) slot_force[8 * e + k].setZero();
+                    } else if (two_point && hex.thickness_axis[e] != kNoThicknessAxis) {
+                        twoPointHexahedron(mesh, part, material, pc, e, dt_strain, slot_force, acc);
+                    } else {
+                        live[l] = true;
+                        if (first_live < 0) first_live = l;
+                    }
                 }
                 if (first_live < 0) continue;
                 std::size_t elem[kLanes];
@@ -152,7 +117,6 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                     for (int k = 0; k < 8; ++k) slot_force[8 * e + k].setZero();
                     live[l] = false;
                 }
-                const Lanes inv_v = 1.0 / g.volume;
                 const std::array<Lanes, 6> d = {L[0][0], L[1][1], L[2][2], 0.5 * (L[0][1] + L[1][0]),
                                                 0.5 * (L[1][2] + L[2][1]), 0.5 * (L[2][0] + L[0][2])};
                 const std::array<Lanes, 3> spin = {0.5 * (L[0][1] - L[1][0]), 0.5 * (L[1][2] - L[2][1]),
@@ -186,12 +150,7 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                         std::array<std::array<double, 3>, 3> q;
                         for (int i = 0; i < 3; ++i)
                             for (int j = 0; j < 3; ++j) q[i][j] = rotation[i][j][l];
-                        for (const std::size_t at : materials::historyTensors<Material>()) {
-                            materials::SymTensor t;
-                            std::copy_n(history.begin() + at, 6, t.begin());
-                            t = rotateSymmetric(q, t);
-                            std::copy_n(t.begin(), 6, history.begin() + at);
-                        }
+                        rotateHistoryTensors<Material>(q, history);
                     }
                     material.update(p, history);
                     hex.stress[e] = p.stress;
@@ -228,56 +187,17 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                 // Hourglass: rates q_ia = sum_I v_iI gamma_aI, forces f_iI -= sum_a Q_ia gamma_aI.
                 Lanes hg_step_energy = 0.0;
                 if (hg.coefficient > 0.0) {
-                    const auto gamma = hourglassShapes(g);
-                    Lanes rate[3][4];
-                    for (int i = 0; i < 3; ++i)
-                        for (int a = 0; a < 4; ++a) {
-                            Lanes sum = 0.0;
-                            for (int n = 0; n < 8; ++n) sum += v[i][n] * gamma[a][n];
-                            rate[i][a] = sum;
-                        }
-                    Lanes force[3][4];
-                    Lanes hg_work = 0.0;
-                    if (hg.form == HourglassForm::Viscous) {
-                        Lanes area_scale;
+                    Lanes area_scale = 0.0;
+                    if (hg.form == HourglassForm::Viscous)
                         for (int l = 0; l < kLanes; ++l) area_scale[l] = live[l] ? twoThirdsPower(g.volume[l]) : 0.0;
-                        const Lanes ah = (hg.coefficient * rho * c * 0.25) * area_scale;
-                        for (int i = 0; i < 3; ++i)
-                            for (int a = 0; a < 4; ++a) {
-                                force[i][a] = ah * rate[i][a];
-                                hg_work += force[i][a] * rate[i][a];
-                            }
-                    } else {
-                        std::array<Lanes, 12> stored;
-                        for (int l = 0; l < kLanes; ++l)
-                            for (int k = 0; k < 12; ++k) stored[k][l] = hex.hourglass[elem[l]][k];
-                        if (hg.form == HourglassForm::Physical) {
-                            physicalHourglass(g, hg.coefficient, young, material.shear(), dt_strain, rate, stored, force, hg_work);
-                        } else {
-                            Lanes bb = 0.0;
-                            for (int i = 0; i < 3; ++i)
-                                for (int n = 0; n < 8; ++n) bb += g.b[i][n] * g.b[i][n];
-                            const Lanes k = (hg.coefficient * material.waveModulus() * dt_strain) * bb * inv_v;
-                            for (int i = 0; i < 3; ++i)
-                                for (int a = 0; a < 4; ++a) {
-                                    const Lanes old = stored[4 * i + a];
-                                    const Lanes now = old + k * rate[i][a];
-                                    stored[4 * i + a] = now;
-                                    force[i][a] = now;
-                                    hg_work += 0.5 * (old + now) * rate[i][a];
-                                }
-                        }
+                    std::array<Lanes, 12> stored;
+                    for (int l = 0; l < kLanes; ++l)
+                        for (int k = 0; k < 12; ++k) stored[k][l] = hex.hourglass[elem[l]][k];
+                    hg_step_energy = dt_strain * hourglassForces(g, v, hc, dt_strain, kAllModes, area_scale, stored, f);
+                    if (hg.form != HourglassForm::Viscous)
                         for (int l = 0; l < kLanes; ++l)
                             if (live[l])
                                 for (int k = 0; k < 12; ++k) hex.hourglass[elem[l]][k] = stored[k][l];
-                    }
-                    hg_step_energy = dt_strain * hg_work;
-                    for (int i = 0; i < 3; ++i)
-                        for (int n = 0; n < 8; ++n) {
-                            Lanes sum = 0.0;
-                            for (int a = 0; a < 4; ++a) sum += force[i][a] * gamma[a][n];
-                            f[i][n] -= sum;
-                        }
                 }
                 // Work done on the element over the interval: the trapezoid of its nodal forces at n-1
                 // (still in its slots) and n along x(n) - x(n-1) = v(n-1/2) dt. The same rule sums the

@@ -65,6 +65,7 @@ struct SolidPart {
     HourglassControl hourglass;
     std::size_t history_stride = 0;  ///< material history doubles per element
     std::size_t history_offset = 0;  ///< where this part's elements start in Hexahedra::history
+    int thickness_points = 1;        ///< 2: two points through the thickness of thin elements (FeMesh::useThicknessPoints)
 };
 
 /// Building components a hexahedron or beam can belong to (mesh_summary.json names).
@@ -86,6 +87,13 @@ struct Hexahedra {
     std::vector<double> hourglass_energy;             ///< work of the hourglass forces, J
     std::vector<std::uint8_t> erode_flag;             ///< set by the material this step
     std::vector<double> history;                      ///< material history, part by part
+    // Two points through the thickness (allocated once a part uses them; physics.md §4.3). For such an
+    // element stress, plastic_strain and damage above hold the mean of its two points.
+    std::vector<std::uint8_t> thickness_axis;         ///< natural axis of the member's thickness, or fem::kNoThicknessAxis
+    std::vector<materials::SymTensor> point_stress;   ///< 2 e + k: the point at -1/sqrt(3) (k = 0) and +1/sqrt(3) of that axis
+    std::vector<double> point_plastic_strain, point_damage;  ///< 2 e + k
+    std::vector<std::uint8_t> point_eroded;           ///< 2 e + k: the material has flagged the point for erosion
+    std::vector<double> history_upper;                ///< the + point's history, laid out as `history` (the - point's)
 
     std::size_t size() const { return nodes.size(); }
 };
@@ -125,6 +133,12 @@ struct FeMesh {
     /// degenerate element or a node index out of range.
     Index addSolidPart(const std::string& name, const SolidMaterialModel& material, const HourglassControl& hourglass,
                        const std::vector<std::array<Index, 8>>& elements, Component component = Component::None);
+
+    /// Gives the thin elements of `part` (fem::thicknessAxes) two integration points through their
+    /// thickness; allocates the point state of every hexahedron on first use. Returns how many
+    /// elements of the part are thin. Throws std::out_of_range for a part index past the parts and
+    /// std::invalid_argument for a part that has stepped already (its stress is not zero).
+    std::size_t useThicknessPoints(Index part);
 };
 
 }  // namespace rubble
