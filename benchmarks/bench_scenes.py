@@ -5,8 +5,9 @@ and its elastic barrier, each on the same thread count. Reports wall time (relax
 particle-steps/s, element-steps/s, the share of each pipeline stage, the hourglass-to-internal energy
 ratio, the energy balance and the responses, as a Markdown table.
 
-usage: bench_scenes.py --rubble build/bin/rubble [--threads 2] [--quick] [--out results/bench/scenes.md]
-  --quick   the 0.3 m and 0.2 m building only (no 0.1 m, no flume)
+usage: bench_scenes.py --rubble build/bin/rubble [--threads 2] [--quick | --building] [--out results/bench/scenes.md]
+  --quick     the 0.3 m and 0.2 m building only (no 0.1 m, no flume)
+  --building  the three building resolutions, no flume
 """
 import argparse
 import json
@@ -53,6 +54,7 @@ def main() -> int:
     parser.add_argument("--rubble", required=True)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--building", action="store_true")
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("results/bench/scenes.md"))
     args = parser.parse_args()
     lines = [f"# Whole-scene benchmarks ({args.threads} threads)", "",
@@ -74,7 +76,7 @@ def main() -> int:
                 f"| {s['fem']['hourglass_to_internal']:.3f} | {s['energy']['max_balance_error']:.1e} | {r['drift_ratio_rear']:.4f} "
                 f"| {r['d_wall']:.4f} | {r['d_column']:.4f} | {r['eroded_elements']} | {r['peak_impact_force'] / 1e6:.2f} |")
             print(lines[-1], flush=True)
-        if not args.quick:
+        if not (args.quick or args.building):
             lines += ["", "## Flume (PAPER.md §7), 2 s", "",
                       "| barrier | particles | steps | run (s) | particle-steps/s | max overlap / r | balance | front arrival (s) "
                       "| peak force raw / smoothed (N) | deposit perpendicular (m) | deposit parallel (m) | overflow |",
