@@ -51,6 +51,8 @@ TEST(BuildingImpact, QuietStartStaysBelowEveryTable7Threshold) {
     ASSERT_TRUE(j["stable"].get<bool>());
     EXPECT_TRUE(j["stages"]["coupling forces"].empty());
     EXPECT_TRUE(j["relaxation"]["converged"].get<bool>()) << j["relaxation"].dump();
+    // At rest: the out-of-balance force is below the scene's relaxation.residual of the weight.
+    EXPECT_LT(j["relaxation"]["residual"].get<double>(), 1e-3) << j["relaxation"].dump();
     const auto& r = j["response"];
     std::printf("quiet start: drift %.3g, D_wall %.3g m, D_column %.3g m, eroded %d\n", r["drift_ratio_rear"].get<double>(),
                 r["d_wall"].get<double>(), r["d_column"].get<double>(), r["eroded_elements"].get<int>());
