@@ -256,6 +256,26 @@ nlohmann::json energyByComponent(const FeMesh& mesh) {
     return out;
 }
 
+/// The alive hexahedra's work by their damage at the end: intact (d < 0.1), damaged (0.1 <= d < 0.9)
+/// and cracked (d >= 0.9), each with its element count.
+nlohmann::json energyByDamage(const FeMesh& mesh) {
+    constexpr std::array<const char*, 3> kBins{"intact", "damaged", "cracked"};
+    std::array<double, 3> internal{}, hourglass{};
+    std::array<std::size_t, 3> elements{};
+    const Hexahedra& h = mesh.hexahedra;
+    for (std::size_t e = 0; e < h.size(); ++e) {
+        if (!h.alive[e]) continue;
+        const std::size_t bin = h.damage[e] < 0.1 ? 0 : h.damage[e] < 0.9 ? 1 : 2;
+        ++elements[bin];
+        internal[bin] += h.internal_energy[e];
+        hourglass[bin] += h.hourglass_energy[e];
+    }
+    nlohmann::json out = nlohmann::json::object();
+    for (std::size_t b = 0; b < kBins.size(); ++b)
+        out[kBins[b]] = {{"elements", elements[b]}, {"internal", internal[b]}, {"hourglass", hourglass[b]}};
+    return out;
+}
+
 std::string finalParticlesCsv(const Particles& p) {
     std::vector<Index> by_id(p.size());
     for (std::size_t s = 0; s < p.size(); ++s) by_id[p.id[s]] = static_cast<Index>(s);
@@ -458,7 +478,8 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
                     {"min_dt", outcome.min_dt},
                     {"max_dt", outcome.max_dt},
                     {"hourglass_to_internal", e.internal > 0.0 ? e.hourglass / e.internal : 0.0},
-                    {"energy_by_component", energyByComponent(mesh)}};
+                    {"energy_by_component", energyByComponent(mesh)},
+                    {"energy_by_damage", energyByDamage(mesh)}};
         nlohmann::json monitors = nlohmann::json::object();
         for (const NodeMonitor& m : loaded.monitors)
             monitors[m.name] = {{"node", m.node},

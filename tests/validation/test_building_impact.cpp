@@ -76,6 +76,16 @@ TEST(BuildingImpact, MidRangeSampleRunsStablyAndWritesEveryOutput) {
     const auto& r = j["response"];
     for (const char* key : {"drift_ratio_rear", "d_wall", "d_column", "peak_impact_force"}) EXPECT_GT(r[key].get<double>(), 0.0) << key;
     EXPECT_GE(r["eroded_elements"].get<int>(), 0);
+    // The damage bins hold every alive hexahedron and, with the component split, the same work.
+    const auto& bins = j["fem"]["energy_by_damage"];
+    double bin_elements = 0.0, bin_hourglass = 0.0, component_hourglass = 0.0;
+    for (const char* b : {"intact", "damaged", "cracked"}) {
+        bin_elements += bins[b]["elements"].get<double>();
+        bin_hourglass += bins[b]["hourglass"].get<double>();
+    }
+    for (const auto& [name, c] : j["fem"]["energy_by_component"].items()) component_hourglass += c["hourglass"].get<double>();
+    EXPECT_EQ(bin_elements, static_cast<double>(j["elements"].get<int>() - r["eroded_elements"].get<int>()));
+    EXPECT_NEAR(bin_hourglass, component_hourglass, 1e-9 * component_hourglass);
     ASSERT_EQ(r["drift_ratio_by_storey"].size(), 2u);
     EXPECT_EQ(r["drift_ratio_rear"].get<double>(),
               std::max(r["drift_ratio_by_storey"][0].get<double>(), r["drift_ratio_by_storey"][1].get<double>()));
