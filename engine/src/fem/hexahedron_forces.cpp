@@ -6,10 +6,12 @@
 // history tensors the material lists), then the material kernel with D dt; a rigid increment gives
 // D = 0 and Q = its own rotation exactly, so the update is objective for any step. Bulk viscosity
 // q = rho L (Q1 L e_kk^2 - Q2 c e_kk) in compression (e_kk = tr D), internal forces
-// f_iI = -(sigma - q I)_ij b_jI and FB hourglass forces (viscous or stiffness) at x(n), the
-// element's critical step L_e / (Q + sqrt(Q^2 + c^2)) with L_e = V / A_max at x(n), and element
-// energies (the trapezoid of the nodal forces at n-1 and n along the nodes' displacement). Elements
-// go kLanes at a time through SIMD lanes; the material update runs lane by lane (it may branch).
+// f_iI = -(sigma - q I)_ij b_jI and hourglass forces (hourglass_forces.hpp: FB viscous or stiffness,
+// or physical) at x(n), the element's critical step L_e / (Q + sqrt(Q^2 + c^2)) with L_e = V / A_max
+// at x(n), and element energies (the trapezoid of the nodal forces at n-1 and n along the nodes'
+// displacement). Elements go kLanes at a time through SIMD lanes; the material update runs lane by
+// lane (it may branch). Thin elements of a part with two points through the thickness go one by
+// one through two_point_hexahedron.hpp.
 #include "rubble/engine/fem/fem_passes.hpp"
 #include "rubble/engine/fem/simd_lanes.hpp"
 #include "rubble/engine/fem/fe_timestep.hpp"
