@@ -475,6 +475,7 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
         for (auto a : mesh.hexahedra.alive) eroded += a == 0;
         j["fem"] = {{"nodes", mesh.nodes.size()},
                     {"eroded_elements", eroded},
+                    {"eight_point_elements", mesh.hexahedra.full_history_offset.size()},
                     {"min_dt", outcome.min_dt},
                     {"max_dt", outcome.max_dt},
                     {"hourglass_to_internal", e.internal > 0.0 ? e.hourglass / e.internal : 0.0},

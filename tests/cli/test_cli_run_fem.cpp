@@ -71,6 +71,10 @@ TEST(CliRunFem, BadFiniteElementInputExitsTwoNamingTheKey) {
     expectRefused(runRubble(dir, "run " + quoted(kWaveBar) + " --set fem.blocks.0.cells=[0,1,1]" + out), {"fem.blocks.0.cells"});
     expectRefused(runRubble(dir, "run " + quoted(kWaveBar) + " --set fem.boundary.0.fix=\"xw\"" + out), {"fem.boundary.0.fix"});
     expectRefused(runRubble(dir, "run " + quoted(kWaveBar) + " --set fem.materials.0.poisson=0.5" + out), {"fem.materials.0.poisson"});
+    expectRefused(runRubble(dir, "run " + quoted(kWaveBar) + " --set fem.blocks.0.full_integration_damage=1.5" + out),
+                  {"fem.blocks.0.full_integration_damage"});
+    expectRefused(runRubble(dir, "run " + quoted(kWaveBar) + " --set fem.blocks.0.full_integration_damage=0.1 --set fem.blocks.0.thickness_points=2" + out),
+                  {"fem.blocks.0.full_integration_damage", "thickness_points = 2"});
     expectRefused(runRubble(dir, "run " + quoted(kRebar) + " --set fem.beam_lines.0.from=[0,0.1,0.5]" + out), {"fem.beam_lines"});
     // The block in CSCM concrete: a bar of concrete is refused, as is an f'c outside the fits.
     std::string cscm = readText(kRebar);

@@ -2,6 +2,7 @@
 // structured block of elastic hexahedra, node selections, and a sink that samples node motion.
 #pragma once
 
+#include "rubble/engine/fem/fem_passes.hpp"
 #include "rubble/engine/simulation.hpp"
 #include "rubble/geometry/hex_block.hpp"
 
@@ -31,6 +32,25 @@ inline materials::SymTensor patchStress(const materials::ElasticIsotropic& m, co
     const double lambda = m.lame(), mu = m.shear();
     return {(lambda * d.trace() + 2 * mu * d(0, 0)) * dt, (lambda * d.trace() + 2 * mu * d(1, 1)) * dt,
             (lambda * d.trace() + 2 * mu * d(2, 2)) * dt, 2 * mu * d(0, 1) * dt, 2 * mu * d(1, 2) * dt, 2 * mu * d(2, 0) * dt};
+}
+
+/// One element pass of part 0 (elastic `m`) under the linear velocity field v = grad x (a fixed
+/// mixed gradient of order 1e-3 1/s) over dt = 1e-3 s from zero stress: the slot forces and the
+/// exact stress every point must have (patchStress).
+struct PatchStep {
+    std::vector<Vec3> slot;
+    materials::SymTensor expected;
+};
+inline PatchStep linearFieldStep(Scene& s, const materials::ElasticIsotropic& m) {
+    Eigen::Matrix3d grad;
+    grad << 1.0, 0.4, -0.2, 0.1, -0.5, 0.3, 0.6, -0.1, 0.8;
+    grad *= 1e-3;
+    for (Index n = 0; n < s.mesh.nodes.size(); ++n) s.mesh.nodes.v[n] = grad * s.mesh.nodes.x[n];
+    const double dt = 1e-3;
+    PatchStep out{std::vector<Vec3>(8 * s.mesh.hexahedra.size(), Vec3::Zero()), patchStress(m, grad, dt)};
+    const SolidPart& part = s.mesh.solid_parts[0];
+    fem::hexahedronForces(s.mesh, part, std::get<materials::ElasticIsotropic>(part.material), dt, out.slot);
+    return out;
 }
 
 /// Indices of the nodes whose reference position satisfies `where`.

@@ -56,15 +56,7 @@ TEST(TwoPointHexahedron, LinearFieldGivesTheExactUniformStressAtBothPoints) {
     }
     s.mesh.nodes.x = s.mesh.nodes.x0;
     ASSERT_EQ(s.mesh.useThicknessPoints(0), 9u);
-    Eigen::Matrix3d grad;
-    grad << 1.0, 0.4, -0.2, 0.1, -0.5, 0.3, 0.6, -0.1, 0.8;
-    grad *= 1e-3;
-    for (Index n = 0; n < s.mesh.nodes.size(); ++n) s.mesh.nodes.v[n] = grad * s.mesh.nodes.x[n];
-    const double dt = 1e-3;
-    std::vector<Vec3> slot(8 * s.mesh.hexahedra.size(), Vec3::Zero());
-    const SolidPart& part = s.mesh.solid_parts[0];
-    fem::hexahedronForces(s.mesh, part, std::get<materials::ElasticIsotropic>(part.material), dt, slot);
-    const materials::SymTensor expected = patchStress(kConcrete, grad, dt);
+    const auto [slot, expected] = linearFieldStep(s, kConcrete);
     const double scale = std::abs(expected[0]);
     for (const auto& p : s.mesh.hexahedra.point_stress)
         for (int k = 0; k < 6; ++k) EXPECT_NEAR(p[k], expected[k], 1e-12 * scale);

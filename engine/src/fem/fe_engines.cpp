@@ -43,6 +43,7 @@ public:
                 : 0;
         s << "Hexahedra(part '" << p.name << "', " << (p.end - p.begin) << " ELFORM 1";
         if (thin > 0) s << " (" << thin << " with two points through the thickness)";
+        if (p.full_integration_damage <= 1.0) s << " (eight points once damaged to " << p.full_integration_damage << ")";
         s << ", " << materialName<Material>() << ", " << hourglassName(p.hourglass) << ")";
         name_ = s.str();
         const FeCriticalStep c = solidPartCriticalStep(mesh, p);

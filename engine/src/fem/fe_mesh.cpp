@@ -65,6 +65,7 @@ Index FeMesh::addSolidPart(const std::string& name, const SolidMaterialModel& ma
     }
     h.history.resize(h.history.size() + elements.size() * part.history_stride, 0.0);
     if (!h.thickness_axis.empty()) allocatePointState(h);
+    if (!h.full_slot.empty()) h.full_slot.resize(h.size(), -1);
     solid_parts.push_back(std::move(part));
     return static_cast<Index>(solid_parts.size() - 1);
 }
@@ -80,6 +81,39 @@ std::size_t FeMesh::useThicknessPoints(Index part_index) {
     std::copy(axes.begin(), axes.end(), h.thickness_axis.begin() + part.begin);
     part.thickness_points = 2;
     return static_cast<std::size_t>(std::count_if(axes.begin(), axes.end(), [](std::uint8_t a) { return a != fem::kNoThicknessAxis; }));
+}
+
+void FeMesh::useFullIntegration(Index part_index, double damage) {
+    SolidPart& part = solid_parts.at(part_index);
+    if (!(damage > 0.0 && damage <= 1.0))
+        throw std::invalid_argument("part '" + part.name + "': full_integration_damage must be in (0, 1]");
+    if (part.thickness_points == 2)
+        throw std::invalid_argument("part '" + part.name +
+                                    "': full integration on damage and two points through the thickness cannot be combined");
+    hexahedra.full_slot.resize(hexahedra.size(), -1);
+    part.full_integration_damage = damage;
+}
+
+void FeMesh::switchToFullIntegration(Index e) {
+    Hexahedra& h = hexahedra;
+    if (e >= h.size() || h.full_slot.empty() || h.full_slot[e] >= 0 || !h.alive[e])
+        throw std::logic_error("hexahedron " + std::to_string(e) + " cannot switch to eight points");
+    const SolidPart& part = solid_parts[h.part[e]];
+    if (!(part.full_integration_damage <= 1.0))
+        throw std::logic_error("hexahedron " + std::to_string(e) + ": its part does not switch to eight points");
+    const auto k = static_cast<std::int32_t>(h.full_history_offset.size());
+    h.full_slot[e] = k;
+    h.full_history_offset.push_back(h.full_history.size());
+    h.full_mode.push_back({});
+    const std::size_t h0 = part.history_offset + (e - part.begin) * part.history_stride;
+    for (int p = 0; p < 8; ++p) {
+        h.full_stress.push_back(h.stress[e]);
+        h.full_plastic_strain.push_back(h.plastic_strain[e]);
+        h.full_damage.push_back(h.damage[e]);
+        h.full_failed.push_back(0);
+        h.full_history.insert(h.full_history.end(), h.history.begin() + h0, h.history.begin() + h0 + part.history_stride);
+    }
+    h.hourglass[e] = {};
 }
 
 namespace fem {

@@ -19,7 +19,7 @@
 #include "rubble/engine/fem/thickness_axes.hpp"
 #include "history_rotation.hpp"
 #include "hourglass_forces.hpp"
-#include "two_point_hexahedron.hpp"
+#include "multi_point_hexahedron.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -42,6 +42,7 @@ void ElementPassResult::join(const ElementPassResult& o) {
         inverted_element = o.inverted_element;
     }
     erosion_flags += o.erosion_flags;
+    full_switches += o.full_switches;
 }
 
 namespace {
@@ -65,10 +66,12 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
     const double c = std::sqrt(material.waveModulus() / rho);  // hypo-elastic stand-in: constant per part
     const double young = 9.0 * material.bulk() * material.shear() / (3.0 * material.bulk() + material.shear());
     const HourglassConstants hc{hg, rho, c, material.waveModulus(), young, material.shear()};
-    const SolidPassConstants pc{hc, bulk_speed_sq, nearly_incompressible};
+    const SolidPassConstants pc{hc, bulk_speed_sq, nearly_incompressible, material.bulk() - 2.0 * material.shear() / 3.0,
+                                material.shear()};
     const bool two_point = part.thickness_points == 2;
+    const bool may_switch = part.full_integration_damage <= 1.0;
     const std::size_t blocks = (part.end - part.begin + kLanes - 1) / kLanes;
-    return tbb::parallel_reduce(
+    ElementPassResult result = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, blocks, kGrainBlocks), ElementPassResult{},
         [&](const tbb::blocked_range<std::size_t>& range, ElementPassResult acc) {
             for (std::size_t block = range.begin(); block != range.end(); ++block) {
@@ -85,6 +88,8 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                         for (int k = 0; k < 8; ++k) slot_force[8 * e + k].setZero();
                     } else if (two_point && hex.thickness_axis[e] != kNoThicknessAxis) {
                         twoPointHexahedron(mesh, part, material, pc, e, dt_strain, slot_force, acc);
+                    } else if (may_switch && hex.full_slot[e] >= 0) {
+                        fullyIntegratedHexahedron(mesh, part, material, pc, e, dt_strain, slot_force, acc);
                     } else {
                         live[l] = true;
                         if (first_live < 0) first_live = l;
@@ -162,6 +167,7 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                         hex.erode_flag[e] = 1;
                         ++acc.erosion_flags;
                     }
+                    if (p.damage >= part.full_integration_damage) ++acc.full_switches;
                     for (int k = 0; k < 6; ++k) s[k][l] = p.stress[k];
                 }
                 // Bulk viscosity (compression only) and the element's critical step.
@@ -230,6 +236,12 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
             a.join(b);
             return a;
         });
+    // In element order, so that the switch is the same on any thread count.
+    if (result.full_switches > 0)
+        for (Index e = part.begin; e != part.end; ++e)
+            if (hex.alive[e] && !hex.erode_flag[e] && hex.full_slot[e] < 0 && hex.damage[e] >= part.full_integration_damage)
+                mesh.switchToFullIntegration(e);
+    return result;
 }
 
 template ElementPassResult hexahedronForces<materials::ElasticIsotropic>(FeMesh&, const SolidPart&,

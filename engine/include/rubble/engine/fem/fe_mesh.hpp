@@ -66,6 +66,8 @@ struct SolidPart {
     std::size_t history_stride = 0;  ///< material history doubles per element
     std::size_t history_offset = 0;  ///< where this part's elements start in Hexahedra::history
     int thickness_points = 1;        ///< 2: two points through the thickness of thin elements (FeMesh::useThicknessPoints)
+    /// An element whose damage reaches this switches to eight points (FeMesh::useFullIntegration); > 1: never.
+    double full_integration_damage = 2.0;
 };
 
 /// Building components a hexahedron or beam can belong to (mesh_summary.json names).
@@ -94,6 +96,15 @@ struct Hexahedra {
     std::vector<double> point_plastic_strain, point_damage;  ///< 2 e + k
     std::vector<std::uint8_t> point_eroded;           ///< 2 e + k: the material has flagged the point for erosion
     std::vector<double> history_upper;                ///< the + point's history, laid out as `history` (the - point's)
+    // Eight points (2x2x2 Gauss), for the elements that have switched (FeMesh::switchToFullIntegration);
+    // stress, plastic_strain and damage above then hold the volume means of the points.
+    std::vector<std::int32_t> full_slot;              ///< k of the element's points 8 k + p, or -1 (allocated once a part may switch)
+    std::vector<materials::SymTensor> full_stress;    ///< 8 k + p, p in the order of the corner nodes
+    std::vector<double> full_plastic_strain, full_damage;  ///< 8 k + p
+    std::vector<std::uint8_t> full_failed;            ///< 8 k + p: the material has flagged the point for erosion
+    std::vector<double> full_history;                 ///< point p of k: history_stride doubles from full_history_offset[k] + p stride
+    std::vector<std::size_t> full_history_offset;     ///< k
+    std::vector<std::array<double, 24>> full_mode;    ///< k: the element's highest elastic mode (critical step), 3 n + i
 
     std::size_t size() const { return nodes.size(); }
 };
@@ -139,6 +150,17 @@ struct FeMesh {
     /// elements of the part are thin. Throws std::out_of_range for a part index past the parts and
     /// std::invalid_argument for a part that has stepped already (its stress is not zero).
     std::size_t useThicknessPoints(Index part);
+
+    /// Lets the elements of `part` switch to eight integration points (2x2x2, no hourglass control)
+    /// once their damage reaches `damage` (in (0, 1]). Throws std::out_of_range for a part index
+    /// past the parts and std::invalid_argument for a damage outside (0, 1] or a part with two
+    /// points through the thickness.
+    void useFullIntegration(Index part, double damage);
+
+    /// Switches hexahedron `e` (of a part that may switch, alive, one point) to eight points: each
+    /// starts from the element's stress and material state; its stored hourglass forces are
+    /// dropped (their work stays booked as hourglass energy). Throws std::logic_error otherwise.
+    void switchToFullIntegration(Index e);
 };
 
 }  // namespace rubble

@@ -19,6 +19,7 @@ struct ElementPassResult {
     bool inverted = false;
     Index inverted_element = 0;
     std::size_t erosion_flags = 0;
+    std::size_t full_switches = 0;  ///< one-point elements whose damage reached their part's full_integration_damage
     void join(const ElementPassResult& o);
 };
 
