@@ -103,15 +103,18 @@ HourglassControl readHourglass(TableReader& t) {
 
 /// `thickness_points` of a solid part: 2 gives the thin elements of parts [first, end) two
 /// integration points through their thickness (FeMesh::useThicknessPoints);
-/// `full_integration_damage` > 0 lets their elements switch to eight points at that damage
-/// (FeMesh::useFullIntegration); 0, the default, never.
+/// `full_integration_damage` > 0 lets their elements switch to eight points at that damage and
+/// `full_integration_hourglass` (J/m^3) of hourglass work per volume (FeMesh::useFullIntegration);
+/// 0, the default, never.
 void readThicknessPoints(TableReader& t, FeMesh& mesh, Index first, Index end) {
     const long long points = t.integer("thickness_points", 1, 1, 2);
     if (points == 2)
         for (Index p = first; p < end; ++p) mesh.useThicknessPoints(p);
-    if (const double damage = t.number("full_integration_damage", 0.0, Range::closed(0.0, 1.0)); damage > 0.0) {
+    const double damage = t.number("full_integration_damage", 0.0, Range::closed(0.0, 1.0));
+    const double density = t.number("full_integration_hourglass", 0.0, Range::nonNegative());
+    if (damage > 0.0) {
         if (points == 2) t.fail("full_integration_damage", numberText(damage), "cannot be combined with thickness_points = 2");
-        for (Index p = first; p < end; ++p) mesh.useFullIntegration(p, damage);
+        for (Index p = first; p < end; ++p) mesh.useFullIntegration(p, damage, density);
     }
 }
 

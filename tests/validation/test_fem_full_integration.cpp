@@ -82,6 +82,7 @@ TEST(FullIntegration, IsChosenPerPartWithinItsBounds) {
     EXPECT_THROW(s.mesh.switchToFullIntegration(0), std::logic_error);  // the part may not switch
     EXPECT_THROW(s.mesh.useFullIntegration(0, 0.0), std::invalid_argument);
     EXPECT_THROW(s.mesh.useFullIntegration(0, 1.5), std::invalid_argument);
+    EXPECT_THROW(s.mesh.useFullIntegration(0, 0.5, -1.0), std::invalid_argument);
     EXPECT_THROW(s.mesh.useFullIntegration(3, 0.5), std::out_of_range);
     s.mesh.useFullIntegration(0, 0.5);
     s.mesh.switchToFullIntegration(2);
@@ -163,7 +164,7 @@ struct BarResult {
 };
 
 /// A CSCM bar 0.4 x 0.05 x 0.05 m (8 elements) pulled apart at 1 m/s for 3 cm (7.5 % strain).
-BarResult pulledBar(double switch_damage, int threads) {
+BarResult pulledBar(double switch_damage, int threads, double hourglass_density = 0.0) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     Scene s;
     s.settings.gravity = Vec3::Zero();
@@ -171,7 +172,7 @@ BarResult pulledBar(double switch_damage, int threads) {
     for (const auto& x : block.nodes) s.mesh.nodes.add(x);
     s.mesh.addSolidPart("concrete", materials::CscmConcrete(materials::cscmDefaults(28.0, 19.0, 2400.0)),
                         {HourglassForm::Physical, 1.0}, block.hexahedra);
-    if (switch_damage <= 1.0) s.mesh.useFullIntegration(0, switch_damage);
+    if (switch_damage <= 1.0) s.mesh.useFullIntegration(0, switch_damage, hourglass_density);
     fix(s.mesh, nodesWhere(s.mesh, [](const Vec3& x) { return x.x() == 0.0; }), 1);
     fix(s.mesh, nodesWhere(s.mesh, [](const Vec3& x) { return x.norm() == 0.0; }), 7);
     fix(s.mesh, nodesWhere(s.mesh, [](const Vec3& x) { return x.x() == 0.4; }), 1, Vec3(1.0, 0, 0));
@@ -212,4 +213,8 @@ TEST(FullIntegration, CrackingBarSwitchesErodesAndKeepsFacesAndLedgerOnAnyThread
     EXPECT_LT(two.balance, 0.01);
     EXPECT_EQ(one.switched, two.switched);
     EXPECT_EQ(one.damage, two.damage);  // the switch is made in element order after the pass
+    // An hourglass work per volume no element reaches keeps every element at one point.
+    const BarResult never = pulledBar(0.1, 2, 1e12);
+    EXPECT_EQ(never.switched, 0u);
+    EXPECT_GE(never.eroded, 1u);
 }

@@ -6,6 +6,7 @@
 #include "rubble/engine/fem/thickness_axes.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace rubble {
@@ -83,15 +84,18 @@ std::size_t FeMesh::useThicknessPoints(Index part_index) {
     return static_cast<std::size_t>(std::count_if(axes.begin(), axes.end(), [](std::uint8_t a) { return a != fem::kNoThicknessAxis; }));
 }
 
-void FeMesh::useFullIntegration(Index part_index, double damage) {
+void FeMesh::useFullIntegration(Index part_index, double damage, double hourglass_density) {
     SolidPart& part = solid_parts.at(part_index);
     if (!(damage > 0.0 && damage <= 1.0))
         throw std::invalid_argument("part '" + part.name + "': full_integration_damage must be in (0, 1]");
+    if (!(hourglass_density >= 0.0) || !std::isfinite(hourglass_density))
+        throw std::invalid_argument("part '" + part.name + "': full_integration_hourglass must be >= 0 and finite");
     if (part.thickness_points == 2)
         throw std::invalid_argument("part '" + part.name +
                                     "': full integration on damage and two points through the thickness cannot be combined");
     hexahedra.full_slot.resize(hexahedra.size(), -1);
     part.full_integration_damage = damage;
+    part.full_integration_hourglass = hourglass_density;
 }
 
 void FeMesh::switchToFullIntegration(Index e) {

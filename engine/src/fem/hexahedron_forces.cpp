@@ -70,6 +70,10 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                                 material.shear()};
     const bool two_point = part.thickness_points == 2;
     const bool may_switch = part.full_integration_damage <= 1.0;
+    const auto switches = [&hex, &part](std::size_t e) {
+        return hex.damage[e] >= part.full_integration_damage &&
+               hex.hourglass_energy[e] >= part.full_integration_hourglass * hex.volume0[e];
+    };
     const std::size_t blocks = (part.end - part.begin + kLanes - 1) / kLanes;
     ElementPassResult result = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, blocks, kGrainBlocks), ElementPassResult{},
@@ -167,7 +171,6 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                         hex.erode_flag[e] = 1;
                         ++acc.erosion_flags;
                     }
-                    if (p.damage >= part.full_integration_damage) ++acc.full_switches;
                     for (int k = 0; k < 6; ++k) s[k][l] = p.stress[k];
                 }
                 // Bulk viscosity (compression only) and the element's critical step.
@@ -228,6 +231,7 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                     for (int n = 0; n < 8; ++n) out[n] = Vec3(f[0][n][l], f[1][n][l], f[2][n][l]);
                     hex.internal_energy[e] += internal[l];
                     hex.hourglass_energy[e] += hg_step_energy[l];
+                    if (may_switch && switches(e)) ++acc.full_switches;
                 }
             }
             return acc;
@@ -239,7 +243,7 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
     // In element order, so that the switch is the same on any thread count.
     if (result.full_switches > 0)
         for (Index e = part.begin; e != part.end; ++e)
-            if (hex.alive[e] && !hex.erode_flag[e] && hex.full_slot[e] < 0 && hex.damage[e] >= part.full_integration_damage)
+            if (hex.alive[e] && !hex.erode_flag[e] && hex.full_slot[e] < 0 && switches(e))
                 mesh.switchToFullIntegration(e);
     return result;
 }

@@ -66,8 +66,10 @@ struct SolidPart {
     std::size_t history_stride = 0;  ///< material history doubles per element
     std::size_t history_offset = 0;  ///< where this part's elements start in Hexahedra::history
     int thickness_points = 1;        ///< 2: two points through the thickness of thin elements (FeMesh::useThicknessPoints)
-    /// An element whose damage reaches this switches to eight points (FeMesh::useFullIntegration); > 1: never.
+    /// An element whose damage reaches this, and whose hourglass work per reference volume reaches
+    /// full_integration_hourglass (J/m^3), switches to eight points (FeMesh::useFullIntegration); > 1: never.
     double full_integration_damage = 2.0;
+    double full_integration_hourglass = 0.0;
 };
 
 /// Building components a hexahedron or beam can belong to (mesh_summary.json names).
@@ -152,10 +154,11 @@ struct FeMesh {
     std::size_t useThicknessPoints(Index part);
 
     /// Lets the elements of `part` switch to eight integration points (2x2x2, no hourglass control)
-    /// once their damage reaches `damage` (in (0, 1]). Throws std::out_of_range for a part index
-    /// past the parts and std::invalid_argument for a damage outside (0, 1] or a part with two
-    /// points through the thickness.
-    void useFullIntegration(Index part, double damage);
+    /// once their damage reaches `damage` (in (0, 1]) and their hourglass work per reference
+    /// volume `hourglass_density` (J/m^3, >= 0). Throws std::out_of_range for a part index past the
+    /// parts and std::invalid_argument for a damage outside (0, 1], a negative or non-finite
+    /// density or a part with two points through the thickness.
+    void useFullIntegration(Index part, double damage, double hourglass_density = 0.0);
 
     /// Switches hexahedron `e` (of a part that may switch, alive, one point) to eight points: each
     /// starts from the element's stress and material state; its stored hourglass forces are
