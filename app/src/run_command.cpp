@@ -211,6 +211,15 @@ private:
         m.stress = mesh.hexahedra.stress;
         m.plastic_strain = mesh.hexahedra.plastic_strain;
         m.damage = mesh.hexahedra.damage;
+        const Hexahedra& h = mesh.hexahedra;
+        internal_density_.resize(h.size());
+        hourglass_density_.resize(h.size());
+        for (std::size_t e = 0; e < h.size(); ++e) {
+            internal_density_[e] = h.internal_energy[e] / h.volume0[e];
+            hourglass_density_[e] = h.hourglass_energy[e] / h.volume0[e];
+        }
+        m.internal_density = internal_density_;
+        m.hourglass_density = hourglass_density_;
         m.beams = mesh.beams.nodes;
         m.beam_alive = mesh.beams.alive;
         m.beam_axial_force = mesh.beams.axial_force;
@@ -225,6 +234,7 @@ private:
     double fields_interval_ = 0.0, next_fields_ = 0.0;
     std::uint64_t last_snapshot_step_ = ~0ull;
     std::vector<Vec3> displacement_;
+    std::vector<double> internal_density_, hourglass_density_;
     std::vector<WallForce> last_walls_;
     std::vector<std::size_t> groups_;
     SceneRecorder* recorder_;

@@ -190,6 +190,9 @@ TEST(CliFields, ErodedElementsOnlyWhenAsked) {
                     << "an elastic bar erodes nothing";
         }
         EXPECT_FALSE(contains(readText(run / "fields.xdmf"), "Name=\"eroded\"")) << "no eroded grid while none is";
+        // Every run's snapshots carry the elements' energy densities.
+        EXPECT_EQ(datasetShape(h5, "snapshot_000001/mesh/hourglass_energy_density_alive"), std::vector<hsize_t>{200});
+        EXPECT_EQ(datasetShape(h5, "snapshot_000001/mesh/internal_energy_density_alive"), std::vector<hsize_t>{200});
     }
 }
 

@@ -114,6 +114,7 @@ struct SnapshotInfo {
     std::vector<WallInfo> walls{};
     bool has_mesh = false;
     std::size_t nodes = 0, hexahedra_alive = 0, hexahedra_eroded = 0, beams_alive = 0;
+    bool has_energy_density = false;
 
     /// Whether the step needs a spatial collection (more than the particles' grid).
     bool collection() const { return has_mesh || has_contacts || has_walls; }
@@ -226,6 +227,10 @@ void meshGrids(XdmfText& x, const std::string& indent, const std::string& mesh, 
         x.attribute(in, "plastic_strain", "Scalar", "Cell", e, "Float", 8, mesh + "plastic_strain_alive");
         x.attribute(in, "damage", "Scalar", "Cell", e, "Float", 8, mesh + "damage_alive");
         x.attribute(in, "element_id", "Scalar", "Cell", e, "UInt", 4, mesh + "element_id_alive");
+        if (snapshot.has_energy_density) {
+            x.attribute(in, "internal_energy_density", "Scalar", "Cell", e, "Float", 8, mesh + "internal_energy_density_alive");
+            x.attribute(in, "hourglass_energy_density", "Scalar", "Cell", e, "Float", 8, mesh + "hourglass_energy_density_alive");
+        }
         x.out() << indent << "</Grid>\n";
     }
     if (snapshot.hexahedra_eroded > 0) {
@@ -471,6 +476,11 @@ void FieldsWriter::writeMesh(double time, const MeshFields& mesh) {
     impl.requireSize("mesh.stress", mesh.stress.size(), elements, "hexahedron");
     impl.requireSize("mesh.plastic_strain", mesh.plastic_strain.size(), elements, "hexahedron");
     impl.requireSize("mesh.damage", mesh.damage.size(), elements, "hexahedron");
+    const bool densities = !mesh.internal_density.empty();
+    if (densities) {
+        impl.requireSize("mesh.internal_density", mesh.internal_density.size(), elements, "hexahedron");
+        impl.requireSize("mesh.hourglass_density", mesh.hourglass_density.size(), elements, "hexahedron");
+    }
     impl.requireSize("mesh.beam_alive", mesh.beam_alive.size(), beams, "beam");
     impl.requireSize("mesh.beam_axial_force", mesh.beam_axial_force.size(), beams, "beam");
     impl.requireNodes("mesh.hexahedra", mesh.hexahedra, nodes);
@@ -492,7 +502,7 @@ void FieldsWriter::writeMesh(double time, const MeshFields& mesh) {
 
     std::vector<Hex> hexahedra;
     std::vector<Tensor> stress;
-    std::vector<double> von_mises, pressure, plastic_strain, damage;
+    std::vector<double> von_mises, pressure, plastic_strain, damage, internal_density, hourglass_density;
     std::vector<std::uint32_t> element_id;
     for (std::size_t e = 0; e < elements; ++e) {
         if (mesh.alive[e] == 0) continue;
@@ -504,6 +514,10 @@ void FieldsWriter::writeMesh(double time, const MeshFields& mesh) {
         plastic_strain.push_back(mesh.plastic_strain[e]);
         damage.push_back(mesh.damage[e]);
         element_id.push_back(static_cast<std::uint32_t>(e));
+        if (densities) {
+            internal_density.push_back(mesh.internal_density[e]);
+            hourglass_density.push_back(mesh.hourglass_density[e]);
+        }
     }
     impl.write(g, "hexahedra_alive", hexahedra);
     impl.write(g, "stress_tensor_alive", stress);
@@ -512,6 +526,10 @@ void FieldsWriter::writeMesh(double time, const MeshFields& mesh) {
     impl.write(g, "plastic_strain_alive", plastic_strain);
     impl.write(g, "damage_alive", damage);
     impl.write(g, "element_id_alive", element_id);
+    if (densities) {
+        impl.write(g, "internal_energy_density_alive", internal_density);
+        impl.write(g, "hourglass_energy_density_alive", hourglass_density);
+    }
 
     std::size_t eroded_count = 0;
     if (mesh.eroded) {
@@ -557,6 +575,7 @@ void FieldsWriter::writeMesh(double time, const MeshFields& mesh) {
     snapshot.has_mesh = true;
     snapshot.nodes = nodes;
     snapshot.hexahedra_alive = hexahedra.size();
+    snapshot.has_energy_density = densities;
     snapshot.hexahedra_eroded = eroded_count;
     snapshot.beams_alive = beams_alive.size();
 }

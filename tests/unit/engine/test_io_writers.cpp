@@ -728,3 +728,35 @@ TEST(AtomicFile, UnwritableFolderThrows) {
     const fs::path path = freshFolder("rubble_test_io") / "no_such_folder" / "scene.toml";
     EXPECT_THROW(rubble::io::writeFileAtomically(path, "x"), std::runtime_error);
 }
+
+TEST(FieldsWriter, EnergyDensitiesWhenGivenGoWithTheAliveElementsAndTheirGrid) {
+    const fs::path folder = freshFolder("rubble_test_io");
+    const fs::path h5 = folder / "fields.h5", xdmf = folder / "fields.xdmf";
+    const std::vector<double> internal{4.0e3, 7.0e3}, hourglass{250.0, 900.0};
+    {
+        rubble::io::FieldsWriter writer(h5, xdmf);
+        writer.writeMesh(0.0, TwoHexahedra(0).fields());  // none given: none written
+        const TwoHexahedra mesh(1);                        // element 1 is eroded
+        rubble::io::MeshFields fields = mesh.fields();
+        fields.internal_density = internal;
+        fields.hourglass_density = hourglass;
+        writer.writeMesh(0.5, fields);
+        rubble::io::MeshFields short_hourglass = fields;
+        short_hourglass.hourglass_density = std::span<const double>(hourglass).first(1);
+        EXPECT_THROW(writer.writeMesh(1.0, short_hourglass), std::invalid_argument);
+    }
+    const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    EXPECT_FALSE(exists(file, "/snapshot_000000/mesh/hourglass_energy_density_alive"));
+    std::vector<double> ie, hg;
+    ASSERT_EQ(readDataset(file, "/snapshot_000001/mesh/internal_energy_density_alive", H5T_NATIVE_DOUBLE, ie),
+              std::vector<hsize_t>{1});
+    ASSERT_EQ(readDataset(file, "/snapshot_000001/mesh/hourglass_energy_density_alive", H5T_NATIVE_DOUBLE, hg),
+              std::vector<hsize_t>{1});
+    EXPECT_EQ(ie, std::vector<double>{4.0e3});
+    EXPECT_EQ(hg, std::vector<double>{250.0});
+    H5Fclose(file);
+    const std::string text = readText(xdmf);
+    EXPECT_NE(text.find("Name=\"hourglass_energy_density\""), std::string::npos);
+    EXPECT_NE(text.find("Name=\"internal_energy_density\""), std::string::npos);
+}

@@ -27,6 +27,8 @@ struct MeshFields {
     std::span<const std::uint8_t> beam_alive;            // per beam
     std::span<const double> beam_axial_force;            // per beam, N
     bool eroded = false;  // also the eroded elements: the flag per element and a grid of them
+    std::span<const double> internal_density;        // per element, internal work / reference volume, J/m^3 (may be empty)
+    std::span<const double> hourglass_density;       // per element, hourglass work / reference volume, J/m^3 (with internal_density)
 };
 
 /// One wall drawn as a triangle surface (vertices and counter-clockwise triangles of them).
@@ -54,7 +56,8 @@ struct WallSurface {
 ///   damage (n_e); the alive elements only, for display: hexahedra_alive (n_a x 8),
 ///   stress_tensor_alive (n_a x 9: the full symmetric tensor row by row, xx xy xz yx yy yz zx zy zz),
 ///   von_mises_alive, pressure_alive (-trace/3, compression positive), plastic_strain_alive,
-///   damage_alive (n_a), element_id_alive (n_a uint32, index into the full arrays); with beams,
+///   damage_alive (n_a), element_id_alive (n_a uint32, index into the full arrays), with the
+///   energy densities also internal_energy_density_alive, hourglass_energy_density_alive (n_a, J/m^3); with beams,
 ///   also beams (n_b x 2 uint32), beam_alive (uint8), beam_axial_force, and beams_alive (n_ba x 2),
 ///   beam_axial_force_alive, beam_id_alive; with MeshFields::eroded, also eroded (n_e uint8,
 ///   1 - alive) and the eroded elements' hexahedra_eroded (n_x x 8), element_id_eroded,
@@ -65,7 +68,8 @@ struct WallSurface {
 /// "contacts" on the particle positions (cell attribute normal_force); one Triangle grid per wall,
 /// named by the wall; a Hexahedron grid "hexahedra" of the alive elements (node attributes
 /// displacement, velocity; cell attributes stress as an XDMF Tensor of 9 components, von_mises,
-/// pressure, plastic_strain, damage, element_id); a Hexahedron grid "eroded" of the eroded elements
+/// pressure, plastic_strain, damage, element_id, and internal_energy_density, hourglass_energy_density
+/// when given); a Hexahedron grid "eroded" of the eroded elements
 /// (element_id, damage, plastic_strain) and a Polyline grid "beams" of the alive beams
 /// (axial_force, beam_id), the mesh grids sharing the node datasets. A grid with no cells is left
 /// out. The stress is not an XDMF Tensor6: XDMF orders its components xx xy xz yy yz zz, which
