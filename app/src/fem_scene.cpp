@@ -101,12 +101,12 @@ HourglassControl readHourglass(TableReader& t) {
     return hg;
 }
 
-/// `thickness_points` of a solid part: 2 gives the thin elements of parts [first, end) two
+/// The integration points of solid parts: `thickness_points` 2 gives the thin elements of parts [first, end) two
 /// integration points through their thickness (FeMesh::useThicknessPoints);
 /// `full_integration_damage` > 0 lets their elements switch to eight points at that damage and
 /// `full_integration_hourglass` (J/m^3) of hourglass work per volume (FeMesh::useFullIntegration);
 /// 0, the default, never.
-void readThicknessPoints(TableReader& t, FeMesh& mesh, Index first, Index end) {
+void readIntegrationPoints(TableReader& t, FeMesh& mesh, Index first, Index end) {
     const long long points = t.integer("thickness_points", 1, 1, 2);
     if (points == 2)
         for (Index p = first; p < end; ++p) mesh.useThicknessPoints(p);
@@ -164,7 +164,7 @@ void readBlocks(std::vector<TableReader> tables, const MaterialTable& table, FeM
         for (std::size_t e = 0; e < elements.size(); ++e)
             for (int k = 0; k < 8; ++k) elements[e][k] = map[block.hexahedra[e][k]];
         const Index part = mesh.addSolidPart(name, it->second, hg, elements, component);
-        readThicknessPoints(t, mesh, part, part + 1);
+        readIntegrationPoints(t, mesh, part, part + 1);
         t.finish();
     }
 }
@@ -268,7 +268,7 @@ std::vector<Index> readMeshFiles(std::vector<TableReader> tables, const Material
             const Index first_part = static_cast<Index>(mesh.solid_parts.size());
             for (auto& [component, elements] : by_component)
                 mesh.addSolidPart(name + "/" + std::to_string(component), it->second, hg, elements, static_cast<Component>(component));
-            readThicknessPoints(t, mesh, first_part, static_cast<Index>(mesh.solid_parts.size()));
+            readIntegrationPoints(t, mesh, first_part, static_cast<Index>(mesh.solid_parts.size()));
         }
         if (!data.beams.empty()) {
             const std::string mat = t.string("beam_material", "");

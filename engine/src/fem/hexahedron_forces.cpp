@@ -10,8 +10,10 @@
 // or physical) at x(n), the element's critical step L_e / (Q + sqrt(Q^2 + c^2)) with L_e = V / A_max
 // at x(n), and element energies (the trapezoid of the nodal forces at n-1 and n along the nodes'
 // displacement). Elements go kLanes at a time through SIMD lanes; the material update runs lane by
-// lane (it may branch). Thin elements of a part with two points through the thickness go one by
-// one through two_point_hexahedron.hpp.
+// lane (it may branch). Thin elements of a part with two points through the thickness, and
+// elements switched to eight points, go one by one through multi_point_hexahedron.hpp; a one-point
+// element that meets its part's full_integration_damage and full_integration_hourglass switches
+// after the pass.
 #include "rubble/engine/fem/fem_passes.hpp"
 #include "rubble/engine/fem/simd_lanes.hpp"
 #include "rubble/engine/fem/fe_timestep.hpp"
@@ -83,7 +85,7 @@ ElementPassResult hexahedronForces(FeMesh& mesh, const SolidPart& part, const Ma
                 const int width = static_cast<int>(std::min<std::size_t>(kLanes, part.end - base));
                 // Lanes of dead elements (and past the part's end) compute a copy of a live one and
                 // are discarded.
-                // Elements with two points through their thickness go one by one.
+                // Elements with two points through their thickness or eight points go one by one.
                 bool live[kLanes] = {};
                 int first_live = -1;
                 for (int l = 0; l < width; ++l) {

@@ -93,18 +93,20 @@ struct PointLayout {
 
 /// omega^2 of the element's highest elastic mode under its lumped mass m per node, by power
 /// iteration on K = sum_p w_p G_p^T D G_p (D isotropic: lambda, mu) from `mode` (updated: the
-/// iteration's vector, normalised; all zero starts from a fixed vector with every component). The
-/// Rayleigh quotient is returned, a lower bound that the warm start keeps converged as the element
-/// deforms a step at a time.
+/// iteration's vector, normalised): one iteration from the last vector, or 60 from a fixed vector
+/// with every component when `mode` is all zero (the element has just switched). The Rayleigh
+/// quotient is returned, a lower bound that the warm start keeps converged as the element deforms
+/// a step at a time.
 template <int N>
-double highestModeSquared(const PointLayout<N>& layout, double lambda, double mu, double m, int iterations,
-                          std::array<double, 24>& mode) {
+double highestModeSquared(const PointLayout<N>& layout, double lambda, double mu, double m, std::array<double, 24>& mode) {
     double norm = 0.0;
     for (double c : mode) norm += c * c;
+    int iterations = 1;
     if (!(norm > 0.0)) {
         for (int k = 0; k < 24; ++k) mode[k] = 1.0 + 0.37 * k - 0.011 * k * k;
         norm = 0.0;
         for (double c : mode) norm += c * c;
+        iterations = 60;
     }
     double rayleigh = 0.0;
     for (int it = 0; it < iterations; ++it) {
@@ -137,10 +139,10 @@ double highestModeSquared(const PointLayout<N>& layout, double lambda, double mu
 }
 
 /// Element `e` with the point layout `layout` over the interval dt; `point(p)` gives point p's
-/// PointState. State, forces into its slots, energies, its critical step and erosion into `acc`.
-/// Returns false (forces zeroed, acc.inverted set) for an element inverted at a point.
+/// PointState. State, forces into its slots, energies, its critical step and erosion into `acc`;
+/// an element inverted at a point gets zero forces and sets acc.inverted.
 template <class Material, int N, class PointOf>
-bool multiPointHexahedron(FeMesh& mesh, const Material& material, const SolidPassConstants& pc,
+void multiPointHexahedron(FeMesh& mesh, const Material& material, const SolidPassConstants& pc,
                           std::size_t e, double dt, const NodeValues& v, const HexGradients& g, double length,
                           const PointLayout<N>& layout, PointOf&& point, std::span<Vec3> slot_force, ElementPassResult& acc) {
     Hexahedra& hex = mesh.hexahedra;
@@ -169,7 +171,7 @@ bool multiPointHexahedron(FeMesh& mesh, const Material& material, const SolidPas
                 acc.inverted_element = static_cast<Index>(e);
             }
             for (int k = 0; k < 8; ++k) out[k].setZero();
-            return false;
+            return;
         }
         const std::array<double, 6> d = {l[0][0], l[1][1], l[2][2], 0.5 * (l[0][1] + l[1][0]), 0.5 * (l[1][2] + l[2][1]),
                                          0.5 * (l[2][0] + l[0][2])};
@@ -242,7 +244,6 @@ bool multiPointHexahedron(FeMesh& mesh, const Material& material, const SolidPas
     for (int n = 0; n < 8; ++n) out[n] = Vec3(f[0][n], f[1][n], f[2][n]);
     hex.internal_energy[e] += 0.5 * dt * work - hg_step_energy;
     hex.hourglass_energy[e] += hg_step_energy;
-    return true;
 }
 
 /// The element's node positions and velocities.
@@ -315,10 +316,7 @@ void fullyIntegratedHexahedron(FeMesh& mesh, const SolidPart& part, const Materi
     // The FB estimate L_e / c holds for one point only (a cube at eight points is stable to
     // 0.82 L_e / c, distorted ones below 0.7): the step takes c_e = L_e omega_max / 2 of the
     // element's highest mode (60 iterations at the switch, then one a step, 2 % margin).
-    std::array<double, 24>& mode = hex.full_mode[k];
-    const bool fresh = std::all_of(mode.begin(), mode.end(), [](double c) { return c == 0.0; });
-    const double omega_sq = highestModeSquared(layout, pc.lambda, pc.mu, 0.125 * pc.hourglass.rho * hex.volume0[e],
-                                               fresh ? 60 : 1, mode);
+    const double omega_sq = highestModeSquared(layout, pc.lambda, pc.mu, 0.125 * pc.hourglass.rho * hex.volume0[e], hex.full_mode[k]);
     const double length = g.volume / largestFaceArea(x);
     layout.wave_speed = std::max(pc.hourglass.c, 0.5 * length * std::sqrt(1.02 * omega_sq));
     const std::size_t h0 = hex.full_history_offset[k];
