@@ -32,7 +32,10 @@ MaterialTable readMaterials(std::vector<TableReader> tables) {
         if (name.empty()) t.fail("name", "", "each material needs a name");
         if (out.type.count(name)) t.fail("name", "\"" + name + "\"", "another material has this name");
         const std::string type = t.string("type", "elastic", {"elastic", "plastic_kinematic", "cscm"});
-        const double rho = t.number("density", 2400.0, Range::positive());
+        // MAT_003 defaults to the paper's rebar (Table 3: 7850 kg/m^3, 200 GPa, 0.3); the others to concrete.
+        const materials::PlasticKinematicParameters steel;
+        const bool rebar = type == "plastic_kinematic";
+        const double rho = t.number("density", rebar ? steel.density : 2400.0, Range::positive());
         out.type[name] = type;
         if (type == "cscm") {
             // MAT_159 from f'c and the aggregate size (physics.md §1.8 fits); E and nu follow from f'c.
@@ -66,8 +69,8 @@ MaterialTable readMaterials(std::vector<TableReader> tables) {
             t.finish();
             continue;
         }
-        const double e = t.number("young", 30e9, Range::positive());
-        const double nu = t.number("poisson", 0.2, Range::open(-1.0, 0.5));
+        const double e = t.number("young", rebar ? steel.young : 30e9, Range::positive());
+        const double nu = t.number("poisson", rebar ? steel.poisson : 0.2, Range::open(-1.0, 0.5));
         if (type == "elastic") {
             out.solid.emplace(name, materials::ElasticIsotropic(rho, e, nu));
             out.beam.emplace(name, materials::UniaxialElastic(rho, e, nu));

@@ -57,6 +57,19 @@ TEST(CliRunFem, EmbeddedRebarSceneRunsWithTheTieInItsPipeline) {
     EXPECT_TRUE(contains(readText(dir / "run" / "fields.xdmf"), "Polyline"));
 }
 
+TEST(CliRunFem, PlasticKinematicMaterialDefaultsToThePapersRebar) {
+    // PAPER.md Table 3: a "plastic_kinematic" material that gives no density, E or nu is the rebar
+    // steel (7850 kg/m^3, 200 GPa, 0.3), not the concrete-like defaults of "elastic".
+    const fs::path dir = freshFolder();
+    const std::string gravity = std::string(RUBBLE_SOURCE_DIR) + "/scenes/building_gravity.toml";
+    const auto r = runRubble(dir, "run " + quoted(gravity) + " --keys");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "fem.materials.1.type = \"plastic_kinematic\"")) << r.out;
+    EXPECT_TRUE(contains(r.out, "fem.materials.1.density = 7850\n")) << r.out;
+    EXPECT_TRUE(contains(r.out, "fem.materials.1.young = 2e+11\n")) << r.out;
+    EXPECT_TRUE(contains(r.out, "fem.materials.1.poisson = 0.3\n")) << r.out;
+}
+
 TEST(CliRunFem, StepAboveTheElementsCriticalStepExitsTwoWithTheValue) {
     const fs::path dir = freshFolder();
     const auto r = runRubble(dir, "run " + quoted(kWaveBar) + " --set simulation.dt=1e-5 --quiet --out " + quoted((dir / "run").string()));
