@@ -329,3 +329,57 @@ TEST(CouplingCorners, SphereOnAConvexEdgeFeelsOneContact) {
     const Vec3 from_edge = l.scene.particles.x[0] - Vec3(0.0, 0.1, 0.2);
     EXPECT_NEAR(kRadius - from_edge.norm(), weight / kn[0], 0.01 * weight / kn[0]) << "one spring, not two";
 }
+
+namespace {
+
+struct FromInside {
+    double v_after;  ///< normal velocity of the sphere at the end (+z, away from the face)
+    double elastic;  ///< largest spring energy of the contact over the run
+    double balance;
+};
+
+/// A 10 mm sphere that starts 30 % of its radius inside the top face (z = 0.1) of a fixed block, as
+/// when erosion exposes a face inside a particle, moving along z at v0; no gravity.
+FromInside startingInside(double v0, double eta) {
+    Scene s = blockScene(Vec3::Zero(), Vec3(0.2, 0.2, 0.1), {4, 4, 2}, stiffBlockMaterial(), meshContact(eta), Vec3::Zero());
+    fixAllNodes(s.mesh);
+    s.particles.add(Vec3(0.07, 0.08, 0.1 + 0.7 * kRadius), Vec3(0, 0, v0), kRadius, kDensity, bulk(), 0);
+    s.settings.output_interval = 1e-5;
+    s.settings.dt_safety = 0.02;  // as the restitution tests (sphereOnFreeBlock)
+    Simulation sim(s);
+    struct Spring final : OutputSink {
+        double elastic = 0.0;
+        void frame(const Scene&, const OutputFrame& f) override { elastic = std::max(elastic, f.energy.coupling_elastic); }
+    } sink;
+    s.settings.end_time = 2e-3;
+    const RunOutcome out = sim.run(sink);
+    EXPECT_TRUE(out.stable) << out.reason;
+    return {s.particles.v[0].z(), sink.elastic, s.energy.maxBalanceError()};
+}
+
+}  // namespace
+
+TEST(CouplingInitialOverlap, SphereFoundInsideAFaceIsNotPushedOut) {
+    // LS-DYNA's IGNORE = 1: the overlap a contact meets its piece with is not a compressed spring.
+    const FromInside rest = startingInside(0.0, 0.3);
+    std::printf("at rest 30 %% inside: v %.3e m/s, spring energy %.3e J, balance %.2e\n", rest.v_after, rest.elastic, rest.balance);
+    EXPECT_EQ(rest.v_after, 0.0);
+    EXPECT_EQ(rest.elastic, 0.0);
+    const FromInside leaving = startingInside(0.1, 0.3);
+    EXPECT_DOUBLE_EQ(leaving.v_after, 0.1) << "leaves as it came, no kick";
+    EXPECT_EQ(leaving.elastic, 0.0);
+}
+
+TEST(CouplingInitialOverlap, SpherePressingFurtherInReboundsWithTheRestitutionOfTheDamping) {
+    // From its initial overlap the contact is a fresh one: the clipped law's restitution, and the
+    // spring stores only the further penetration (at most m v^2 / 2).
+    for (double eta : {0.1, 0.3}) {
+        const FromInside in = startingInside(-1.0, eta);
+        const double m = kDensity * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
+        std::printf("pressing in at 1 m/s from 30 %% inside, eta %.1f: e = %.4f (clipped law %.4f), spring %.3e J of %.3e, balance %.2e\n",
+                    eta, in.v_after, clippedRestitution(eta), in.elastic, 0.5 * m, in.balance);
+        EXPECT_NEAR(in.v_after, clippedRestitution(eta), 0.05 * clippedRestitution(eta)) << "eta " << eta;
+        EXPECT_LT(in.elastic, 0.5 * m);
+        EXPECT_LT(in.balance, 0.01);
+    }
+}

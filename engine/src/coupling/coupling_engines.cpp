@@ -69,7 +69,7 @@ public:
         if (state.coupling.max_overlap_ratio > max_overlap_)
             state.refuse("particle " + std::to_string(state.coupling.worst_particle) + " overlaps " +
                          pieceName(scene, state.coupling.worst_piece) + " by " + numberText(100.0 * state.coupling.max_overlap_ratio) +
-                         " % of its radius (limit " + numberText(100.0 * max_overlap_) + " %) at t = " +
+                         " % of its radius beyond the overlap it met it with (limit " + numberText(100.0 * max_overlap_) + " %) at t = " +
                          numberText(scene.time + scene.dt) + " s: penalty too soft for the impact (coupling.slsfac), or time step too large");
     }
     StepLimit stepLimit() const override { return ws_.limit.limit; }

@@ -1,7 +1,8 @@
 // Particle–mesh contact pass: per particle near the mesh (in parallel over fixed blocks of owners),
 // the closest point of each candidate piece, the one-contact-per-surface rule (the walls' rule) with
 // the history handed to the piece that carries a dropped contact's part of the surface, then the
-// DEM contact law with the penalty stiffness of Eq. 22; the reactions go through fixed node slots.
+// DEM contact law with the penalty stiffness of Eq. 22 on the overlap beyond the one the contact met
+// its piece with (LS-DYNA IGNORE = 1); the reactions go through fixed node slots.
 #include "rubble/engine/coupling/coupling_passes.hpp"
 
 #include "rubble/engine/contact/surface_contact_rule.hpp"
@@ -86,6 +87,7 @@ CouplingPassResult meshContactForces(Scene& scene, MeshContacts& mc, double soft
     const auto& nodes_x = mesh.nodes.x;
     const auto& nodes_v = mesh.nodes.v;
     const double dt = scene.dt;
+    const double step_span = std::max(scene.dt, scene.dt_previous);  // bounds the last position update's dt
     const PenaltyParameters& pen = scene.coupling.penalty;
     const std::uint16_t mesh_material = scene.coupling.material;
     const ContactTable& table = scene.contact_table;
@@ -128,6 +130,9 @@ CouplingPassResult meshContactForces(Scene& scene, MeshContacts& mc, double soft
                         handHistoryOver(mc.shear, mc.dashpots, from, to);
                         mc.kn[to] = mc.kn[from];
                         mc.mass[to] = mc.mass[from];
+                        // The spring's compression goes over with it, not the new piece's overlap.
+                        const double pressed = std::max(0.0, geo[c].overlap(ri) - mc.offset[from]);
+                        mc.offset[to] = std::max(0.0, geo[kept_by[c]].overlap(ri) - pressed);
                     }
                 }
 
@@ -141,18 +146,23 @@ CouplingPassResult meshContactForces(Scene& scene, MeshContacts& mc, double soft
                     if (!touching && !mc.dashpots.holdsForce(k)) {  // open, nothing to settle
                         if constexpr (Friction) mc.shear.set(k, Vec3::Zero());
                         mc.kn[k] = 0.0;
+                        mc.offset[k] = 0.0;
                         for (int l = 0; l < kPieceNodes; ++l) slots[l].setZero();
                         continue;
                     }
+                    Vec3 v_piece = Vec3::Zero();
+                    for (int l = 0; l < g.node_count; ++l) v_piece += g.weight[l] * nodes_v[g.nodes[l]];
                     if (touching && mc.kn[k] == 0.0) {  // first touch: the contact's stiffness (Eq. 22 + soft constraint)
                         const PieceStiffness s = pieceStiffness(scene, mc.piece[k]);
                         mc.mass[k] = mi * s.node_mass / (mi + s.node_mass);
                         mc.kn[k] = penaltyStiffness(pen, s.element_side, mc.mass[k], soft_dt);
+                        // What the last step's approach cannot have made was there when the piece came.
+                        const double approach = std::max(0.0, -(vi - v_piece).dot(g.normal)) * step_span;
+                        mc.offset[k] = std::max(0.0, g.overlap(ri) - approach);
                     }
                     const double kn = mc.kn[k], mstar = mc.mass[k];
-                    Vec3 v_piece = Vec3::Zero();
-                    for (int l = 0; l < g.node_count; ++l) v_piece += g.weight[l] * nodes_v[g.nodes[l]];
-                    const double delta = g.overlap(ri);
+                    mc.offset[k] = std::min(mc.offset[k], std::max(0.0, g.overlap(ri)));
+                    const double delta = g.overlap(ri) - mc.offset[k];
                     const V3<double> nv = v3(g.normal);
                     V3<double> vrel = v3(vi - v_piece);
                     V3<double> shear{}, tangential_damping{};
@@ -162,7 +172,9 @@ CouplingPassResult meshContactForces(Scene& scene, MeshContacts& mc, double soft
                         tangential_damping = v3(mc.dashpots.tangential[k]);
                     }
                     double normal_damping = mc.dashpots.normal[k];
-                    const ContactForce<double> cf = dem::contactForce<Friction>(law, kn, mstar * kn, delta, touching, nv, vrel, dt,
+                    // Held at its offset (leaving, or still inside what it met) the contact carries nothing.
+                    const bool pressed = touching && delta > 0.0;
+                    const ContactForce<double> cf = dem::contactForce<Friction>(law, kn, mstar * kn, delta, pressed, nv, vrel, dt,
                                                                                 normal_damping, shear, tangential_damping,
                                                                                 acc.dissipated);
                     mc.dashpots.normal[k] = static_cast<float>(normal_damping);
@@ -175,6 +187,7 @@ CouplingPassResult meshContactForces(Scene& scene, MeshContacts& mc, double soft
                     for (int l = 0; l < kPieceNodes; ++l) slots[l] = l < g.node_count ? Vec3(-g.weight[l] * fc) : Vec3::Zero();
                     if (!touching) {
                         mc.kn[k] = 0.0;
+                        mc.offset[k] = 0.0;
                         continue;
                     }
                     f += fc;

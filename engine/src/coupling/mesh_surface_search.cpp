@@ -58,7 +58,7 @@ NodeAdjacency nodeAdjacency(std::size_t nodes, const std::vector<Connectivity>& 
 struct SavedContact {
     Index particle;
     PieceId piece;
-    double kn, mass;
+    double kn, mass, offset;
     Vec3 shear;
     float normal_damping;
     Eigen::Vector3f tangential_damping;
@@ -77,7 +77,7 @@ std::vector<SavedContact> saveHistory(const MeshContacts& mc) {
     const bool friction = !mc.shear.empty();
     for (std::size_t k = 0; k < mc.size(); ++k) {
         if (!carriesHistory(mc.shear, mc.dashpots, k) && mc.kn[k] == 0.0) continue;
-        saved.push_back({mc.particle_id[k], mc.piece[k], mc.kn[k], mc.mass[k], friction ? mc.shear[k] : Vec3::Zero(),
+        saved.push_back({mc.particle_id[k], mc.piece[k], mc.kn[k], mc.mass[k], mc.offset[k], friction ? mc.shear[k] : Vec3::Zero(),
                          mc.dashpots.normal[k], friction ? Eigen::Vector3f(mc.dashpots.tangential[k].cast<float>()) : Eigen::Vector3f::Zero()});
     }
     std::sort(saved.begin(), saved.end());
@@ -99,6 +99,7 @@ void assemble(const Particles& p, const std::vector<Candidate>& cands, const std
     mc.particle_id.resize(c);
     mc.kn.assign(c, 0.0);
     mc.mass.assign(c, 0.0);
+    mc.offset.assign(c, 0.0);
     mc.dashpots.normal.assign(c, 0.0f);
     for (auto* v : {&mc.shear.x, &mc.shear.y, &mc.shear.z}) v->assign(friction ? c : 0, 0.0);
     for (auto* v : {&mc.dashpots.tangential.x, &mc.dashpots.tangential.y, &mc.dashpots.tangential.z}) v->assign(friction ? c : 0, 0.0f);
@@ -106,11 +107,12 @@ void assemble(const Particles& p, const std::vector<Candidate>& cands, const std
     for (std::size_t k = 0; k < c; ++k) {
         mc.piece[k] = cands[k].piece;
         mc.particle_id[k] = p.id[cands[k].slot];
-        const SavedContact key{mc.particle_id[k], mc.piece[k], 0, 0, Vec3::Zero(), 0.0f, Eigen::Vector3f::Zero()};
+        const SavedContact key{mc.particle_id[k], mc.piece[k], 0, 0, 0, Vec3::Zero(), 0.0f, Eigen::Vector3f::Zero()};
         const auto it = std::lower_bound(saved.begin(), saved.end(), key);
         if (it == saved.end() || it->particle != key.particle || it->piece != key.piece) continue;
         mc.kn[k] = it->kn;
         mc.mass[k] = it->mass;
+        mc.offset[k] = it->offset;
         mc.dashpots.normal[k] = it->normal_damping;
         if (friction) {
             mc.shear.set(k, it->shear);
@@ -325,7 +327,7 @@ SurfaceChange MeshSurfaceSearch::apply(const Scene& scene, const std::vector<Pie
                                          ? segmentProximity(mesh.beams.nodes[segmentBeam(piece)][0], mesh.beams.nodes[segmentBeam(piece)][1],
                                                             0.5 * mesh.beams.diameter[segmentBeam(piece)], mesh.nodes.x, p.x[i])
                                          : faceProximity(mesh.exterior.faceNodes(piece), mesh.nodes.x, p.x[i]);
-            const double delta = std::max(0.0, g.overlap(p.r[i]));
+            const double delta = std::max(0.0, g.overlap(p.r[i]) - contacts.offset[k]);
             const double shear2 = contacts.shear.empty() ? 0.0 : contacts.shear[k].squaredNorm();
             change.energy += 0.5 * contacts.kn[k] * (delta * delta + shear_k * shear2);
         }

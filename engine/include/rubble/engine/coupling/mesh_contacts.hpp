@@ -2,7 +2,8 @@
 // hexahedra, exposed rebar segments) within reach of each particle, as a CSR by particle slot, with
 // the contact history of Eq. 15 (tangential spring, dashpot memories) and the penalty stiffness a
 // contact took when it first touched (Eq. 22 with the soft constraint; fixed while it lasts, so its
-// elastic energy k delta^2 / 2 is exact), and the fixed-order gather of the reactions onto the nodes.
+// elastic energy k (delta - offset)^2 / 2 is exact), the overlap it first touched with (tracked as
+// an initial penetration), and the fixed-order gather of the reactions onto the nodes.
 #pragma once
 
 #include "rubble/engine/contact_list.hpp"
@@ -29,6 +30,10 @@ struct MeshContacts {
     std::vector<Index> particle_id; ///< per candidate: the particle's stable id (history survives re-sorts)
     std::vector<double> kn;         ///< penalty stiffness, 0 until the contact first touches
     std::vector<double> mass;       ///< the pair's reduced mass m*, set with kn
+    /// Overlap the contact met its piece with (m), set with kn: the spring acts on overlap - offset
+    /// and the offset follows the overlap down (LS-DYNA's IGNORE = 1), so a piece that enters the
+    /// surface inside a particle (exposed by erosion) pushes only against further penetration.
+    std::vector<double> offset;
     Columns3<double> shear;         ///< tangential spring, particle's view (friction only)
     DashpotMemory dashpots;
     /// Reaction of candidate c on its piece's node l, this step: slot kPieceNodes c + l (zero when
