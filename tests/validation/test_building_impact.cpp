@@ -1,6 +1,7 @@
 // The building-impact scene at a coarse resolution (scenes/building_impact.toml, PAPER §8-9): the
 // building settled under gravity stays below every Table 7 threshold with no debris, a mid-range
-// sample runs stably with a closed energy balance and writes every output, the response grows
+// sample runs stably with a closed energy balance and writes every output, the hourglass energy
+// at the default resolution stays below a tenth of the internal energy, the response grows
 // with the sample's speed and flow height, and against a stiff elastic building the force after the
 // first surge has the hydrodynamic scale rho v^2 h w.
 #include "hdf5_support.hpp"
@@ -100,6 +101,20 @@ TEST(BuildingImpact, MidRangeSampleRunsStablyAndWritesEveryOutput) {
                              out.string() + "' > /dev/null";
     EXPECT_EQ(std::system(plot.c_str()), 0);
     EXPECT_TRUE(fs::exists(out / "impact.png"));
+}
+
+TEST(BuildingImpact, HourglassEnergyStaysBelowATenthOfTheInternalEnergyAtTheDefaultResolution) {
+    // LS-DYNA's rule of thumb, at the scene's own resolution (0.2 m, no resolution keys set): the
+    // cracked elements whose hourglass work reaches full_integration_hourglass go to eight points.
+    app::LoadedScene loaded = app::loadScene(kScene, {"output.fields=false"});
+    const auto j = run(loaded, test::freshFolder());
+    ASSERT_TRUE(j["stable"].get<bool>()) << j.dump();
+    const auto& fem = j["fem"];
+    std::printf("hourglass / internal %.4g, eight-point elements %d, eroded %d\n", fem["hourglass_to_internal"].get<double>(),
+                fem["eight_point_elements"].get<int>(), fem["eroded_elements"].get<int>());
+    EXPECT_GT(fem["eight_point_elements"].get<int>(), 0) << "the default switches the cracked elements";
+    EXPECT_LT(fem["hourglass_to_internal"].get<double>(), 0.10);
+    EXPECT_LT(j["energy"]["max_balance_error"].get<double>(), 0.02);
 }
 
 TEST(BuildingImpact, ResponseGrowsWithSpeedAndFlowHeight) {
