@@ -7,6 +7,7 @@
 #include "rubble/app/campaign_presets.hpp"
 #include "rubble/app/campaign_ranks.hpp"
 #include "rubble/app/embedded_scenes.hpp"
+#include "rubble/app/parallel_jobs.hpp"
 #include "rubble/app/run_command.hpp"
 #include "rubble/app/sample_files.hpp"
 #include "rubble/app/scene_error.hpp"
@@ -18,7 +19,6 @@
 #include "rubble/sampling/sampler.hpp"
 
 #include <tbb/info.h>
-#include <tbb/task_arena.h>
 
 
 #include <chrono>
@@ -28,7 +28,6 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 namespace rubble::app {
 
@@ -275,30 +274,17 @@ CampaignResult runCampaign(const CampaignOptions& o, CampaignRanks& ranks) {
                   << o.out.string() << "\n";
     CampaignProgress progress(r.samples, r.samples - static_cast<int>(pending.size()), o.quiet, ranks.size() == 1);
     progress.start();
-    std::vector<std::thread> workers;
-    std::mutex failure_mutex;
-    std::exception_ptr failure;
-    for (int j = 0; j < jobs; ++j) {
-        const int share = std::max(1, threads / jobs + (j < threads % jobs ? 1 : 0));
-        workers.emplace_back([&, share] {
-            tbb::task_arena arena(share);
-            try {
-                for (auto i = ranks.next(); i; i = ranks.next()) {
-                    const std::size_t k = pending[*i];
-                    arena.execute([&] { runSample(scene, r, samples[k], runDirectory(o.out, k)); });
-                    progress.finished(k, samples[k], readRunRecord(runDirectory(o.out, k)));
-                    std::lock_guard lock(failure_mutex);
-                    if (failure) break;
-                }
-            } catch (...) {
-                std::lock_guard lock(failure_mutex);
-                if (!failure) failure = std::current_exception();
-            }
+    runParallelJobs(
+        jobs, threads,
+        [&]() -> std::optional<std::size_t> {
+            const auto i = ranks.next();
+            return i ? std::optional<std::size_t>(pending[*i]) : std::nullopt;
+        },
+        [&](std::size_t k) {
+            runSample(scene, r, samples[k], runDirectory(o.out, k));
+            progress.finished(k, samples[k], readRunRecord(runDirectory(o.out, k)));
         });
-    }
-    for (auto& w : workers) w.join();
     progress.finish();
-    if (failure) std::rethrow_exception(failure);
     ranks.barrier();
 
     CampaignResult result;

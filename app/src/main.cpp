@@ -1,5 +1,5 @@
 // The `rubble` executable: subcommands over the engine and the study's workflow (run, sample,
-// analyze, mesh, material-test, campaign; convergence comes with its issue).
+// analyze, mesh, material-test, campaign, convergence).
 // `rubble --version` prints the build (build_info.hpp). Exit 0 on success, 2 on bad input (one line naming the file, key and value), 1 on other errors.
 #include "rubble/app/scene_error.hpp"
 #include "rubble/app/subcommand.hpp"
@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
                                                 rubble::app::addAnalyzeCommand(app),
                                                 rubble::app::addMaterialTestCommand(app),
                                                 rubble::app::addMeshCommand(app),
-                                                rubble::app::addCampaignCommand(app)};
+                                                rubble::app::addCampaignCommand(app),
+                                                rubble::app::addConvergenceCommand(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

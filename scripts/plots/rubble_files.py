@@ -12,6 +12,7 @@ FIELDS = "rubble-fields-1"
 MESH = "rubble-mesh-1"
 ANALYSIS = "rubble-analysis-1"
 FLUME = "rubble-flume-1"
+CONVERGENCE = "rubble-convergence-1"
 
 
 class FormatError(Exception):

@@ -293,7 +293,7 @@ struct TwoHexahedra {
         if (step == 1) alive[1] = beam_alive[0] = 0;
     }
     rubble::io::MeshFields fields() const {
-        return {x, u, v, hexahedra, alive, stress, plastic_strain, damage, beams, beam_alive, axial_force};
+        return {x, u, v, hexahedra, alive, stress, plastic_strain, damage, beams, beam_alive, axial_force, false, {}, {}};
     }
 };
 

@@ -20,6 +20,7 @@ Subcommand addAnalyzeCommand(CLI::App& app);  ///< rubble analyze RESULTS [--out
 Subcommand addMaterialTestCommand(CLI::App& app);  ///< rubble material-test --material M --path P --out F.csv
 Subcommand addMeshCommand(CLI::App& app);          ///< rubble mesh [--set building.KEY=V]... --out DIR
 Subcommand addCampaignCommand(CLI::App& app);      ///< rubble campaign [--preset P] [--samples N] ... --out DIR
+Subcommand addConvergenceCommand(CLI::App& app);   ///< rubble convergence SCENE --param KEY --values a,b,c ... --out DIR
 
 /// Whether the progress bar is drawn (on stderr): stderr is a terminal, and not --quiet.
 bool showProgress(bool quiet);

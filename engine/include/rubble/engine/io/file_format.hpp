@@ -17,6 +17,7 @@ inline constexpr std::string_view kMeshSummaryFormat = "rubble-mesh-summary-1";/
 inline constexpr std::string_view kAnalysisFormat = "rubble-analysis-1";       ///< analysis.json
 inline constexpr std::string_view kCampaignFormat = "rubble-campaign-1";       ///< campaign.h5
 inline constexpr std::string_view kFlumeFormat = "rubble-flume-1";             ///< flume.h5
+inline constexpr std::string_view kConvergenceFormat = "rubble-convergence-1";///< convergence.json
 
 /// Refuses a file whose format is not `expected`: throws std::runtime_error naming the file, the
 /// format found (or that there is none) and the one this build reads, and the build that wrote it
