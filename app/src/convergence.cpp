@@ -294,10 +294,13 @@ ConvergenceResult runConvergence(const ConvergenceOptions& o) {
         std::cerr << "rubble convergence: " << o.param << " = " << run.value << ": "
                   << (run.ok ? shortText(run.wall_seconds) + " s" : "no result: " + run.failure) << "\n";
     };
+    const auto runAt = [&](std::size_t k) {
+        runOne(o, r.runs[k], o.out / "runs" / directoryName(k, r.runs[k].value), summaries[k]);
+        report(k);
+    };
     {
         tbb::task_arena all(threads);
-        all.execute([&] { runOne(o, r.runs[0], o.out / "runs" / directoryName(0, r.runs[0].value), summaries[0]); });
-        report(0);
+        all.execute([&] { runAt(0); });
     }
     if (o.quantities.empty() && !r.runs[0].ok)
         throw sceneError(file, "--values", r.runs[0].value, "the first run has no result (" + r.runs[0].failure + "): name the --quantity to read");
@@ -317,10 +320,7 @@ ConvergenceResult runConvergence(const ConvergenceOptions& o) {
             const std::size_t k = next++;
             return k < r.runs.size() ? std::optional<std::size_t>(k) : std::nullopt;
         },
-        [&](std::size_t k) {
-            runOne(o, r.runs[k], o.out / "runs" / directoryName(k, r.runs[k].value), summaries[k]);
-            report(k);
-        });
+        runAt);
 
     std::size_t stable = 0;
     for (std::size_t k = 0; k < r.runs.size(); ++k) {

@@ -152,17 +152,18 @@ CouplingPassResult meshContactForces(Scene& scene, MeshContacts& mc, double soft
                     }
                     Vec3 v_piece = Vec3::Zero();
                     for (int l = 0; l < g.node_count; ++l) v_piece += g.weight[l] * nodes_v[g.nodes[l]];
+                    const double overlap = g.overlap(ri);
                     if (touching && mc.kn[k] == 0.0) {  // first touch: the contact's stiffness (Eq. 22 + soft constraint)
                         const PieceStiffness s = pieceStiffness(scene, mc.piece[k]);
                         mc.mass[k] = mi * s.node_mass / (mi + s.node_mass);
                         mc.kn[k] = penaltyStiffness(pen, s.element_side, mc.mass[k], soft_dt);
                         // What the last step's approach cannot have made was there when the piece came.
                         const double approach = std::max(0.0, -(vi - v_piece).dot(g.normal)) * step_span;
-                        mc.offset[k] = std::max(0.0, g.overlap(ri) - approach);
+                        mc.offset[k] = std::max(0.0, overlap - approach);
                     }
                     const double kn = mc.kn[k], mstar = mc.mass[k];
-                    mc.offset[k] = std::min(mc.offset[k], std::max(0.0, g.overlap(ri)));
-                    const double delta = g.overlap(ri) - mc.offset[k];
+                    mc.offset[k] = std::min(mc.offset[k], std::max(0.0, overlap));
+                    const double delta = overlap - mc.offset[k];
                     const V3<double> nv = v3(g.normal);
                     V3<double> vrel = v3(vi - v_piece);
                     V3<double> shear{}, tangential_damping{};
