@@ -37,6 +37,7 @@ void readSimulation(TableReader t, SimulationSettings& s) {
     s.skin = t.number("skin", 0.0, Range::nonNegative());
     s.max_overlap_ratio = t.number("max_overlap_ratio", s.max_overlap_ratio, {0.0, 1.0, true, false});
     s.max_energy_growth = t.number("max_energy_growth", s.max_energy_growth, Range::positive());
+    s.max_energy_loss = t.number("max_energy_loss", s.max_energy_loss, Range::positive());
     t.finish();
 }
 

@@ -95,6 +95,9 @@ RunOutcome Simulation::run(OutputSink& sink) {
     RunOutcome out;
     out.min_dt = out.max_dt = scene_.dt;
     StepState state;
+    // The energy in play at the last frame: a loss is judged once that has stopped doubling from
+    // frame to frame (the first steps of a scene that starts at rest carry large relative errors).
+    double last_scale = 0.0;
     const auto start = Clock::now();
     auto last_progress = start;
     const std::uint64_t first = scene_.step;  // a run continues where the last one stopped
@@ -126,7 +129,17 @@ RunOutcome Simulation::run(OutputSink& sink) {
                              " % of the energy in play) without a source at t = " + numberText(scene_.time) +
                              " s: the time step is too large for the stiffest contact or element";
                 frame.final = true;
+            } else if (-growth > set.max_energy_loss * scene_.energy.scale && scene_.energy.scale > 0.0 &&
+                       scene_.energy.scale <= 2.0 * last_scale) {
+                out.stable = false;
+                out.reason = "energy fell by " + numberText(-growth) + " J (" +
+                             numberText(-100.0 * growth / scene_.energy.scale) +
+                             " % of the energy in play, limit simulation.max_energy_loss = " +
+                             numberText(100.0 * set.max_energy_loss) + " %) through no booked sink at t = " +
+                             numberText(scene_.time) + " s: a contact or element resolved too coarsely for its load";
+                frame.final = true;
             }
+            last_scale = scene_.energy.scale;
             sink.frame(scene_, frame);
         }
         out.max_overlap_ratio = std::max({out.max_overlap_ratio, state.pairs.max_overlap_ratio,

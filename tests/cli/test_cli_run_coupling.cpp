@@ -80,3 +80,22 @@ TEST(CliRunCoupling, StiffnessKeysAndUncoupledScenesAreRefused) {
     expectRefused(runRubble(dir, "run " + quoted(kWall) + " --set coupling.slsfac=0 --explain"), {"coupling.slsfac"});
     expectRefused(runRubble(dir, "run " + quoted(kPacking) + " --set coupling.friction=0.3 --explain"), {"packing.toml", "coupling", "[fem]"});
 }
+
+TEST(CliRunCoupling, EnergyLostThroughNoBookedSinkBeyondTheLimitStopsTheRun) {
+    // A 0.1 m sphere on a node of 0.1 m faces loses about 1 % of its energy at first touch (the
+    // dashpot's onset against a node as light as the sphere): under a 0.5 % limit the run stops there.
+    const fs::path dir = freshFolder();
+    const std::string sphere = std::string(RUBBLE_SOURCE_DIR) + "/scenes/stability/big_sphere.toml";
+    const std::string small = " --set particles.positions=[[-0.055,0.5,0.5]] --set particles.radii=[0.05]";
+    const auto r = runRubble(dir, "run " + quoted(sphere) + small + " --set simulation.max_energy_loss=0.005 --quiet --out " +
+                                      quoted((dir / "run").string()));
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_TRUE(contains(r.err, "energy fell by")) << r.err;
+    EXPECT_TRUE(contains(r.err, "limit simulation.max_energy_loss = 0.5 %")) << r.err;
+    const auto j = nlohmann::json::parse(readText(dir / "run" / "summary.json"));
+    EXPECT_FALSE(j["stable"].get<bool>());
+    EXPECT_LT(j["end_time"].get<double>(), 0.005) << "stopped at the impact, not at the end";
+    // The default limit (5 %) lets the same run finish.
+    const auto fine = runRubble(dir, "run " + quoted(sphere) + small + " --quiet --out " + quoted((dir / "fine").string()));
+    EXPECT_EQ(fine.exit_code, 0) << fine.err;
+}

@@ -120,19 +120,33 @@ CouplingPassResult meshContactForces(Scene& scene, MeshContacts& mc, double soft
                     }
                     touch[c] = {geo[c].gap, geo[c].touches(ri), geo[c].on_boundary};
                 }
-                applySurfaceContactRule(std::span<const SurfaceTouch>(touch), std::span<int>(kept_by), [&](std::size_t a, std::size_t b) {
-                    return sharesPoint(geo[a], isSegment(mc.piece[k0 + a]), geo[b], isSegment(mc.piece[k0 + b]));
-                });
+                applySurfaceContactRule(
+                    std::span<const SurfaceTouch>(touch), std::span<int>(kept_by),
+                    [&](std::size_t a, std::size_t b) {
+                        return sharesPoint(geo[a], isSegment(mc.piece[k0 + a]), geo[b], isSegment(mc.piece[k0 + b]));
+                    },
+                    [&](std::size_t a, std::size_t b) {
+                        return smoothlyJoined(geo[a], isSegment(mc.piece[k0 + a]), geo[b], isSegment(mc.piece[k0 + b]));
+                    });
                 for (Index c = 0; c < count; ++c) {
                     if (kept_by[c] == kKept) continue;
                     const Index from = k0 + c, to = k0 + static_cast<Index>(kept_by[c]);
-                    if (carriesHistory(mc.shear, mc.dashpots, from) && !carriesHistory(mc.shear, mc.dashpots, to)) {
+                    const bool sprung = mc.kn[from] != 0.0;  // touched last step: its spring is set up
+                    if (!sprung && !carriesHistory(mc.shear, mc.dashpots, from)) continue;
+                    const double pressed = sprung ? std::max(0.0, geo[c].overlap(ri) - mc.offset[from]) : 0.0;
+                    const double overlap_to = geo[kept_by[c]].overlap(ri);
+                    if (mc.kn[to] == 0.0 && !carriesHistory(mc.shear, mc.dashpots, to)) {
                         handHistoryOver(mc.shear, mc.dashpots, from, to);
                         mc.kn[to] = mc.kn[from];
                         mc.mass[to] = mc.mass[from];
                         // The spring's compression goes over with it, not the new piece's overlap.
-                        const double pressed = std::max(0.0, geo[c].overlap(ri) - mc.offset[from]);
-                        mc.offset[to] = std::max(0.0, geo[kept_by[c]].overlap(ri) - pressed);
+                        mc.offset[to] = std::max(0.0, overlap_to - pressed);
+                    } else if (mc.kn[to] != 0.0 && pressed > 0.0) {
+                        // Both were pushing: the dropped spring's energy k_f d_f^2 / 2 joins the kept one's
+                        // (as far as the kept piece's overlap allows).
+                        const double held = std::max(0.0, overlap_to - mc.offset[to]);
+                        const double merged = std::sqrt(held * held + mc.kn[from] / mc.kn[to] * pressed * pressed);
+                        mc.offset[to] = std::max(0.0, overlap_to - merged);
                     }
                 }
 

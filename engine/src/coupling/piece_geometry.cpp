@@ -107,4 +107,12 @@ bool sharesPoint(const PieceProximity& a, bool a_segment, const PieceProximity& 
     return a.feature_count > 0;
 }
 
+bool smoothlyJoined(const PieceProximity& a, bool a_segment, const PieceProximity& b, bool b_segment) {
+    if (a_segment || b_segment || a.normal.dot(b.normal) < kSmoothCreaseCos) return false;
+    const auto end = b.nodes.begin() + b.node_count;
+    for (int k = 0; k < a.node_count; ++k)
+        if (std::find(b.nodes.begin(), end, a.nodes[k]) != end) return true;
+    return false;
+}
+
 }  // namespace rubble::coupling

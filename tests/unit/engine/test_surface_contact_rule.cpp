@@ -51,3 +51,40 @@ TEST(SurfaceContactRule, OnlyTouchingNearerPiecesCount) {
     kept = apply({{0.0095, true, true}, {0.009, true, false}}, {{false, true}, {false, false}});
     EXPECT_EQ(kept, (std::vector<int>{1, kKept}));
 }
+
+namespace {
+/// The rule with both tests: shares[k][j] and smooth[k][j].
+std::vector<int> applySmooth(const std::vector<SurfaceTouch>& touch, const std::vector<std::vector<bool>>& shares,
+                             const std::vector<std::vector<bool>>& smooth) {
+    std::vector<int> kept_by(touch.size(), 99);
+    applySurfaceContactRule(
+        std::span<const SurfaceTouch>(touch), std::span<int>(kept_by), [&](std::size_t k, std::size_t j) { return bool(shares[k][j]); },
+        [&](std::size_t k, std::size_t j) { return bool(smooth[k][j]); });
+    return kept_by;
+}
+}  // namespace
+
+TEST(SurfaceContactRule, ShallowDimpleKeepsOnlyTheNearerFace) {
+    // Two faces of a dimple, both with the foot inside: one smooth surface, so one push.
+    const auto kept = applySmooth({{0.009, true, false}, {0.0095, true, false}}, {{false, true}, {true, false}},
+                                  {{false, true}, {true, false}});
+    EXPECT_EQ(kept, (std::vector<int>{kKept, 0}));
+}
+
+TEST(SurfaceContactRule, DimpleChainsEndAtTheNearestFaceAndCornersStayApart) {
+    // A and B are one smooth dimple (B leans on A); C is across a real corner from both (kept);
+    // D's closest point is on B's edge (leans on B, so on A).
+    const auto kept = applySmooth({{0.008, true, false}, {0.009, true, false}, {0.0085, true, false}, {0.0095, true, true}},
+                                  {{false, false, false, false}, {false, false, false, false}, {false, false, false, false},
+                                   {false, true, false, false}},
+                                  {{false, true, false, false}, {true, false, false, false}, {false, false, false, false},
+                                   {false, false, false, false}});
+    EXPECT_EQ(kept, (std::vector<int>{kKept, 0, kKept, 0}));
+}
+
+TEST(SurfaceContactRule, SmoothnessIsNotAskedOfPiecesTouchedOnTheirOutline) {
+    // B's closest point is on its outline but not on A: kept, however smooth the two are.
+    const auto kept = applySmooth({{0.009, true, false}, {0.0095, true, true}}, {{false, false}, {false, false}},
+                                  {{true, true}, {true, true}});
+    EXPECT_EQ(kept, (std::vector<int>{kKept, kKept}));
+}

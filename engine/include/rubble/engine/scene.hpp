@@ -25,6 +25,7 @@ struct SimulationSettings {
     double skin = 0.0;                 ///< Verlet skin; 0 = 0.1 * smallest diameter
     double max_overlap_ratio = 0.5;    ///< stop when overlap / min radius exceeds this
     double max_energy_growth = 0.1;    ///< stop when energy exceeds its sources by this share of the energy in play
+    double max_energy_loss = 0.05;     ///< stop when energy falls short of its sinks by this share of the energy in play
 };
 
 /// Particle–mesh contact (scene keys coupling.*): penalty contact of the spheres with the exterior

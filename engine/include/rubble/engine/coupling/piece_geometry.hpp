@@ -45,4 +45,11 @@ PieceProximity segmentProximity(Index a, Index b, double bar_radius, std::span<c
 /// nodes are nodes of b; segments: its end node is an end of b; a face and a segment never share).
 bool sharesPoint(const PieceProximity& a, bool a_segment, const PieceProximity& b, bool b_segment);
 
+/// Faces closer in direction than this (cos 20 degrees) make one smooth stretch of surface.
+inline constexpr double kSmoothCreaseCos = 0.9396926207859084;
+
+/// The one-contact rule's other test, for two faces whose closest points are inside them: they
+/// share a node and their normals differ by less than the crease angle (a dimple, not a corner).
+bool smoothlyJoined(const PieceProximity& a, bool a_segment, const PieceProximity& b, bool b_segment);
+
 }  // namespace rubble::coupling
