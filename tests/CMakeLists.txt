@@ -53,3 +53,16 @@ add_test(NAME DocsShowOnlyWhatExists
          COMMAND ${RUBBLE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
                  --rubble $<TARGET_FILE:rubble> --source ${CMAKE_SOURCE_DIR})
 set_tests_properties(DocsShowOnlyWhatExists PROPERTIES LABELS "docs" TIMEOUT 120)
+
+# The stability suite (scenes/stability/cases.toml, label "validation"): each stiff or extreme case
+# as its own test, held to its stated outcome by scripts/stability_suite.py (one thread a case).
+set(RUBBLE_STABILITY_CASES ${CMAKE_SOURCE_DIR}/scenes/stability/cases.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RUBBLE_STABILITY_CASES})
+file(STRINGS ${RUBBLE_STABILITY_CASES} stability_names REGEX "^name = \"")
+foreach(line ${stability_names})
+  string(REGEX REPLACE "^name = \"([^\"]+)\".*" "\\1" case_name "${line}")
+  add_test(NAME Stability.${case_name}
+           COMMAND ${RUBBLE_PLOT_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/stability_suite.py --rubble $<TARGET_FILE:rubble>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/stability --threads 1 --case ${case_name})
+  set_tests_properties(Stability.${case_name} PROPERTIES LABELS "validation" TIMEOUT 300)
+endforeach()
