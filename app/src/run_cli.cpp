@@ -1,4 +1,4 @@
-// `rubble run SCENE.toml [--set key=value]... [--threads N] [--out DIR] [--quiet] [--explain] [--keys]`.
+// `rubble run SCENE.toml [--set key=value]... [--threads N] [--out DIR] [--quiet] [--explain [--explain-steps N]] [--keys]`.
 #include "rubble/app/run_command.hpp"
 #include "rubble/app/scene_error.hpp"
 #include "rubble/app/subcommand.hpp"
@@ -61,7 +61,11 @@ Subcommand addRunCommand(CLI::App& app) {
     run->add_option("-t,--threads", a->options.threads, "worker threads (default: all)")->check(CLI::Range(1, 1024));
     run->add_option("-o,--out", a->out_dir, "run directory (default: out/<scene name>)");
     run->add_flag("-q,--quiet", a->quiet, "no progress output");
-    run->add_flag("--explain", a->options.explain, "print the pipeline and time step, then stop");
+    run->add_flag("--explain", a->options.explain,
+                  "print the pipeline, the state kept, the time step and each engine's cost per step (a short trial, and the "
+                  "last run in --out), then stop");
+    run->add_option("--explain-steps", a->options.explain_steps, "steps of --explain's trial (0: none)")
+        ->check(CLI::NonNegativeNumber);
     run->add_flag("--keys", a->keys,
                   "load the scene (no run) and print every key the loader reads, as dotted.key = value (defaults included)");
     return {run, [a] { return runCommand(*a); }};

@@ -1,6 +1,7 @@
 // `rubble run`: output sink (timeseries, fields, progress bar), summary.json, final CSV.
 #include "rubble/app/run_command.hpp"
 
+#include "rubble/app/explain.hpp"
 #include "rubble/app/json_identity.hpp"
 #include "rubble/app/progress_bar.hpp"
 #include "rubble/engine/coupling/coupling_engines.hpp"
@@ -353,25 +354,7 @@ nlohmann::json runScene(LoadedScene& loaded, const RunOptions& options) {
     if (options.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
     Scene& scene = loaded.scene;
     if (options.explain) {
-        Simulation sim(scene);
-        std::cout << "scene " << scene.name << ": particles " << scene.particles.size() << ", walls " << scene.walls.size()
-                  << ", nodes " << scene.mesh.nodes.size() << ", hexahedra " << scene.mesh.hexahedra.size() << ", beams "
-                  << scene.mesh.beams.size() << "\n";
-        if (loaded.relaxation.time > 0.0 && !scene.mesh.empty())
-            std::cout << "relaxation: the mesh alone under gravity, mass damping " << loaded.relaxation.mass_damping
-                      << " 1/s, until its kinetic energy is below " << loaded.relaxation.tolerance << " of its peak (at most "
-                      << loaded.relaxation.time << " s); then the run starts from rest\n";
-        std::cout << "pipeline (by stage, in run order):\n";
-        for (const auto& line : sim.pipeline().describeByStage()) std::cout << "  " << line << "\n";
-        std::cout << "critical steps (safety x critical = allowed):\n";
-        for (const auto& e : sim.pipeline().engines()) {
-            const StepLimit l = e->stepLimit();
-            if (!(l.critical < std::numeric_limits<double>::infinity())) continue;
-            std::cout << "  " << l.safety << " x " << l.critical << " s = " << l.allowed() << " s: " << e->name() << " ("
-                      << e->limitingDetail() << ")\n";
-        }
-        std::cout << "critical step " << sim.critical().dt << " s, limited by " << sim.critical().limiting << "\ndt "
-                  << scene.dt << " s, " << std::ceil(scene.settings.end_time / scene.dt - 1e-9) << " steps\n";
+        explainScene(loaded, options.explain_steps, options.out_dir, std::cout);
         return {};
     }
     std::filesystem::create_directories(options.out_dir);

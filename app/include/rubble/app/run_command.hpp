@@ -13,7 +13,8 @@ struct RunOptions {
     std::filesystem::path out_dir;
     int threads = 0;        ///< 0 = the current TBB arena's (all hardware threads outside any)
     bool progress = false;  ///< progress bar on stdout
-    bool explain = false;   ///< print pipeline and time step, do not run
+    bool explain = false;   ///< print pipeline, time step and engine costs (explain.hpp), do not run
+    int explain_steps = 20; ///< steps of --explain's trial (0: no trial)
 };
 
 /// Runs the scene; returns summary.json's content. Throws SceneRefused / SceneError for bad input.
