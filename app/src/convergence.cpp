@@ -85,7 +85,18 @@ std::string directoryName(std::size_t k, const std::string& value) {
 std::vector<std::string> overridesFor(const ConvergenceOptions& o, const std::string& value) {
     std::vector<std::string> sets = o.sets;
     sets.push_back(o.param + "=" + value);
+    for (const auto& [key, factor] : o.tied) {
+        std::ostringstream v;
+        v << std::setprecision(12) << factor * numberOf(value);
+        sets.push_back(key + "=" + v.str());
+    }
     return sets;
+}
+
+/// Refuses a knob (or a key tied to it) that changes what is written or for how long, not the resolution.
+void requireResolutionKnob(const std::string& file, const std::string& option, const std::string& key) {
+    if (key.rfind("output.", 0) == 0 || key == "simulation.output_interval" || key == "simulation.end_time")
+        throw sceneError(file, option, key, "not a resolution knob (the results must not depend on what is written or for how long)");
 }
 
 /// One run into its directory (cleared first); the summary, or the reason it has none.
@@ -138,6 +149,7 @@ std::string markdownText(const ConvergenceOptions& o, const ConvergenceResult& r
     s << "# Convergence of " << o.scene.filename().string() << " in `" << o.param << "`\n\n";
     s << "Scene `" << o.scene.string() << "`";
     for (const std::string& set : o.sets) s << ", `--set " << set << "`";
+    for (const auto& [key, factor] : o.tied) s << ", `" << key << "` = " << shortText(factor, 6) << " × the knob";
     s << "; " << (o.finer_larger ? "larger" : "smaller")
       << " values are finer. Error: relative to the reference of each quantity (absolute where the reference is 0).\n\n";
     s << "| quantity | reference | from | error ∝ h^p: p | error ∝ (run time)^s: s |\n|---|---|---|---|---|\n";
@@ -176,6 +188,8 @@ nlohmann::json jsonOf(const ConvergenceOptions& o, const ConvergenceResult& r) {
     j["scene"] = o.scene.string();
     j["param"] = o.param;
     j["sets"] = o.sets;
+    j["tied"] = nlohmann::json::object();
+    for (const auto& [key, factor] : o.tied) j["tied"][key] = factor;
     j["finer"] = o.finer_larger ? "larger" : "smaller";
     j["quantities"] = nlohmann::json::array();
     for (std::size_t q = 0; q < r.quantities.size(); ++q) {
@@ -264,8 +278,13 @@ ConvergenceResult runConvergence(const ConvergenceOptions& o) {
     const std::string file = o.scene.string();
     if (o.values.size() < 2) throw sceneError(file, "--values", std::to_string(o.values.size()) + " value(s)", "a study needs at least two values");
     if (o.param.empty()) throw sceneError(file, "--param", "", "name the knob to vary");
-    if (o.param.rfind("output.", 0) == 0 || o.param == "simulation.output_interval" || o.param == "simulation.end_time")
-        throw sceneError(file, "--param", o.param, "not a resolution knob (the results must not depend on what is written or for how long)");
+    requireResolutionKnob(file, "--param", o.param);
+    for (const auto& [key, factor] : o.tied) {
+        if (key.empty() || key == o.param) throw sceneError(file, "--with", key, "name another scene key than the knob");
+        requireResolutionKnob(file, "--with", key);
+        if (!(factor > 0.0) || !std::isfinite(factor))
+            throw sceneError(file, "--with", key + "=" + numberText(factor), "the factor must be a positive number");
+    }
     if (o.jobs < 1) throw sceneError(file, "--jobs", std::to_string(o.jobs), "needs at least 1 job");
     if (o.reference && !o.reference_run.empty())
         throw sceneError(file, "--reference", numberText(*o.reference), "give --reference or --reference-run, not both");

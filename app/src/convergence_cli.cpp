@@ -2,10 +2,13 @@
 // [--reference VALUE | --reference-run DIR] [--finer smaller|larger] [--budget E] [--jobs J] --out DIR`
 // (convergence.hpp).
 #include "rubble/app/convergence.hpp"
+#include "rubble/app/scene_error.hpp"
 #include "rubble/app/subcommand.hpp"
 
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace rubble::app {
 
@@ -14,6 +17,7 @@ namespace {
 struct ConvergenceArguments {
     ConvergenceOptions options;
     std::string scene, out = "out/convergence", reference_run, finer = "smaller";
+    std::vector<std::string> with;
     double reference = 0.0, budget = 0.0;
     bool no_plots = false;
 };
@@ -27,6 +31,19 @@ int convergenceCommand(CLI::App* c, ConvergenceArguments& a) {
     if (c->count("--reference") > 0) o.reference = a.reference;
     if (c->count("--budget") > 0) o.budget = a.budget;
     o.reference_run = a.reference_run;
+    for (const std::string& w : a.with) {
+        const auto eq = w.find('=');
+        double factor = 0.0;
+        std::size_t used = 0;
+        try {
+            if (eq != std::string::npos) factor = std::stod(w.substr(eq + 1), &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (eq == std::string::npos || used == 0 || eq + 1 + used != w.size())
+            throw sceneError(a.scene, "--with", w, "write KEY=FACTOR (particles.d_max=2)");
+        o.tied.emplace_back(w.substr(0, eq), factor);
+    }
     const ConvergenceResult r = runConvergence(o);
     if (!o.quiet) {
         std::cout << "rubble convergence: " << r.runs.size() << " runs of " << o.param << " -> " << (o.out / "convergence.md").string()
@@ -49,6 +66,7 @@ Subcommand addConvergenceCommand(CLI::App& app) {
     c->add_option("--quantity", a->options.quantities,
                   "a summary.json number by dotted path (repeatable; default: the scene's response or flume values)");
     c->add_option("--set", a->options.sets, "key=value override of every run");
+    c->add_option("--with", a->with, "KEY=FACTOR: a key that follows the knob, set to FACTOR x its value (repeatable)");
     c->add_option("--reference", a->reference, "the exact value of every quantity");
     c->add_option("--reference-run", a->reference_run, "a run directory whose summary.json gives the reference")->check(CLI::ExistingDirectory);
     c->add_option("--finer", a->finer, "smaller | larger: which way the knob refines")->check(CLI::IsMember({"smaller", "larger"}))->capture_default_str();

@@ -81,3 +81,20 @@ TEST(CliConvergence, BadInputExitsTwoNamingIt) {
                   {"--quantity", "response.drift_ratio_rear", "does not report"});
     EXPECT_FALSE(fs::exists(dir / "study" / "runs" / "01_0.2")) << "stops after the first run";
 }
+
+TEST(CliConvergence, TiedKeysFollowTheKnobAndBadTiesAreRefused) {
+    const fs::path dir = freshFolder();
+    const std::string study = "convergence " + quoted(kPacking) + " " + kTiny + " --set simulation.end_time=0.01 --no-plots --quiet" +
+                              " --param particles.d_min --values 0.01,0.012 --with particles.d_max=2 --quantity energy.max_balance_error";
+    const auto r = runRubble(dir, study + " --reference 0 --out tied");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(readText(dir / "tied" / "convergence.json"));
+    EXPECT_EQ(j["tied"]["particles.d_max"].get<double>(), 2.0);
+    const std::string scene = readText(dir / "tied" / "runs" / "01_0.012" / "scene.toml");
+    EXPECT_TRUE(contains(scene, "d_max = 0.024")) << scene;
+    EXPECT_TRUE(contains(scene, "d_min = 0.012")) << scene;
+    EXPECT_TRUE(contains(readText(dir / "tied" / "convergence.md"), "`particles.d_max` = 2 × the knob"));
+    for (const std::string& bad : {std::string("particles.d_max"), std::string("particles.d_max=0"), std::string("output.fields=2"),
+                                   std::string("particles.d_min=2")})
+        expectRefused(runRubble(dir, study + " --with " + bad + " --reference 0 --out bad"), {"--with"});
+}

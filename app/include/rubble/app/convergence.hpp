@@ -18,6 +18,9 @@ struct ConvergenceOptions {
     std::vector<std::string> values;       ///< as written on the command line
     std::vector<std::string> quantities;   ///< dotted summary.json paths (default: the scene's responses)
     std::vector<std::string> sets;         ///< --set for every run
+    /// --with KEY=FACTOR: keys that follow the knob, each set to FACTOR x its value in every run
+    /// (particles.d_max = 2 x particles.d_min; the particle sizes with the element size)
+    std::vector<std::pair<std::string, double>> tied;
     std::optional<double> reference;       ///< the exact value of every quantity
     std::filesystem::path reference_run;   ///< or a run directory whose summary.json gives them
     bool finer_larger = false;             ///< the knob refines as it grows (a penalty scale), not as it shrinks
@@ -51,7 +54,8 @@ struct ConvergenceResult {
 };
 
 /// Runs the study. Throws SceneError (exit 2) before any run for fewer than two values, a value
-/// that is not a number, an unknown or output key, a scene that refuses a value, a reference run
+/// that is not a number, an unknown or output key (the knob's or a tied one's), a tied factor that
+/// is not positive, a scene that refuses a value, a reference run
 /// without a complete summary.json; and after the first run for a quantity it does not report.
 ConvergenceResult runConvergence(const ConvergenceOptions& options);
 
