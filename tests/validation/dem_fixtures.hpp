@@ -1,6 +1,8 @@
 // Small DEM scenes built through the engine API for the analytic validation tests.
 #pragma once
 
+#include "rubble/engine/dem/dem_passes.hpp"
+#include "rubble/engine/search/broad_phase.hpp"
 #include "rubble/engine/simulation.hpp"
 #include "rubble/geometry/box_packing.hpp"
 
@@ -140,5 +142,16 @@ struct MaxDrift final : OutputSink {
         max_drift = std::max(max_drift, std::abs(e - e0) / e0);
     }
 };
+
+/// A frictional DEM scene stepped without the pipeline: the broad phase `bp` (built on `s`) and the
+/// two kernels, `steps` times; the reference the pipeline's cost is measured against.
+inline void stepDemKernels(Scene& s, BroadPhase& bp, std::uint64_t steps) {
+    double max_disp2 = 0.0;
+    for (std::uint64_t n = 0; n < steps; ++n) {
+        if (bp.needsRebuild(max_disp2)) bp.rebuild(s);
+        dem::pairForces<true, false>(s, false);
+        max_disp2 = dem::wallsGatherIntegrate<true, false>(s, false).max_displacement_squared;
+    }
+}
 
 }  // namespace rubble::test
