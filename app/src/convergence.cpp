@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double numberOf(const std::string& text) {
+double numberOf(const std::string& text, const std::string& option = "--values") {
     std::size_t used = 0;
     double v = 0.0;
     try {
@@ -42,7 +42,7 @@ double numberOf(const std::string& text) {
         used = 0;
     }
     if (used == 0 || used != text.size() || !std::isfinite(v))
-        throw sceneError("convergence", "--values", text, "each value must be a finite number");
+        throw sceneError("convergence", option, text, "each value must be a finite number");
     return v;
 }
 
@@ -273,6 +273,12 @@ void chooseReferences(const ConvergenceOptions& o, ConvergenceResult& r) {
 }
 
 }  // namespace
+
+std::pair<std::string, double> parseTie(const std::string& file, const std::string& text) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos) throw sceneError(file, "--with", text, "write KEY=FACTOR (particles.d_max=2)");
+    return {text.substr(0, eq), numberOf(text.substr(eq + 1), "--with")};
+}
 
 ConvergenceResult runConvergence(const ConvergenceOptions& o) {
     const std::string file = o.scene.string();

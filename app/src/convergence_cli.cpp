@@ -2,7 +2,6 @@
 // [--reference VALUE | --reference-run DIR] [--finer smaller|larger] [--budget E] [--jobs J] --out DIR`
 // (convergence.hpp).
 #include "rubble/app/convergence.hpp"
-#include "rubble/app/scene_error.hpp"
 #include "rubble/app/subcommand.hpp"
 
 #include <iostream>
@@ -31,19 +30,7 @@ int convergenceCommand(CLI::App* c, ConvergenceArguments& a) {
     if (c->count("--reference") > 0) o.reference = a.reference;
     if (c->count("--budget") > 0) o.budget = a.budget;
     o.reference_run = a.reference_run;
-    for (const std::string& w : a.with) {
-        const auto eq = w.find('=');
-        double factor = 0.0;
-        std::size_t used = 0;
-        try {
-            if (eq != std::string::npos) factor = std::stod(w.substr(eq + 1), &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (eq == std::string::npos || used == 0 || eq + 1 + used != w.size())
-            throw sceneError(a.scene, "--with", w, "write KEY=FACTOR (particles.d_max=2)");
-        o.tied.emplace_back(w.substr(0, eq), factor);
-    }
+    for (const std::string& w : a.with) o.tied.push_back(parseTie(a.scene, w));
     const ConvergenceResult r = runConvergence(o);
     if (!o.quiet) {
         std::cout << "rubble convergence: " << r.runs.size() << " runs of " << o.param << " -> " << (o.out / "convergence.md").string()

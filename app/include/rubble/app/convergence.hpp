@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rubble::app {
@@ -58,5 +59,8 @@ struct ConvergenceResult {
 /// is not positive, a scene that refuses a value, a reference run
 /// without a complete summary.json; and after the first run for a quantity it does not report.
 ConvergenceResult runConvergence(const ConvergenceOptions& options);
+
+/// "KEY=FACTOR" of --with as its key and factor; throws SceneError (exit 2) without "=" or a number.
+std::pair<std::string, double> parseTie(const std::string& file, const std::string& text);
 
 }  // namespace rubble::app
