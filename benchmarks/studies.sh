@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The shipped error-against-run-time studies (README "Error against run time"): each a `rubble
+# The shipped error-against-run-time studies (docs/studies.md): each a `rubble
 # convergence` command, one run at a time (-j 1: run times compare), into results/studies/NAME/.
 # usage: bash benchmarks/studies.sh [BUILD] [only NAME...]; about 45 minutes on 2 cores.
 set -euo pipefail

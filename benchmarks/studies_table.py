@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """One compact Markdown table per study of benchmarks/studies.sh (results/studies/NAME/convergence.json):
 the knob's values, run time, and each quantity with its relative error, then the observed orders and
-where each reference comes from. README's "Error against run time" is made of these.
+where each reference comes from. docs/studies.md is made of these.
 
 usage: studies_table.py [--dir results/studies] [NAME ...]
 """
